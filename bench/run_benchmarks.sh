@@ -16,6 +16,8 @@ if [[ $what == apply || $what == all ]]; then
     FCM_BENCH_OUT="$out/apply_128_t$t.txt" "$bin/bench_apply" 4337 0.16 6.283185307179586 128 $t 10
     FCM_BENCH_OUT="$out/apply_128_t${t}_np2.txt" mpirun -np 2 "$bin/bench_apply" 4337 0.16 6.283185307179586 128 $t 10
   done
+  # the same on a sheared grid (tilt xy = 0.3 L, a state of the section-5.3 runs between flips)
+  FCM_BENCH_OUT="$out/apply_128_t5_tilt0.3.txt" "$bin/bench_apply" 4337 0.16 6.283185307179586 128 5 10 0.3
 fi
 
 if [[ $what == accuracy || $what == all ]]; then

@@ -5,6 +5,7 @@ add_executable(test_core
   core/main.cpp
   core/test_contact_laws.cpp
   core/test_envelope_split.cpp
+  core/test_envelope_spreader.cpp
   core/test_fcm_pair_mobility.cpp
   core/test_fcm_resistance_table.cpp
   core/test_lubrication_seed.cpp

@@ -16,6 +16,7 @@ namespace {
 
   inline int wrap(int i, int n)
   {
+    if (i >= 0 && i < n) return i;    // the common case, without a division
     const int r = i % n;
     return r < 0 ? r + n : r;
   }
@@ -29,14 +30,22 @@ namespace {
     count = std::max(0, last - first + 1);
   }
 
-  // One grid row of one envelope's stencil. Its values run over q = 3 t + c (t along x, c the
-  // component), contiguous from data + 3 i_first up to the wrap at nx, then from data.
+  // x3[3 t + c] = exp(-(x0 + t h)^2 / (2 sigma^2)) for c = 0, 1, 2: a factor row repeated once per
+  // velocity component, so that the kernels run over the grid's interleaved values q = 3 t + c
+  inline void gaussian_row3(double x0, double h, double sigma, int n, double *x3)
+  {
+    gaussian_row(x0, h, sigma, n, x3);
+    for (int t = n - 1; t >= 0; t--) x3[3 * t] = x3[3 * t + 1] = x3[3 * t + 2] = x3[t];
+  }
+
+  // One grid row of one envelope's stencil. Its values run over q = 3 t + c (t along x from the
+  // row's first point, c the component), contiguous from data + 3 i_first up to the wrap at nx, then
+  // from data.
   struct Row {
     double *data = nullptr;    // grid row (index i = 0) of the slab
     int i_first = 0, count = 0, nx = 0;
-    bool x_changed = true;         // the x factors differ from the previous row's (sheared grids)
-    const double *x = nullptr;     // x factors exp(-r_x^2 / 2 sigma^2) along the row
-    double rx0 = 0.0, dx = 0.0;    // r_x = rx0 + t dx
+    const double *x3 = nullptr;    // x factors exp(-r_x^2 / 2 sigma^2) of point t, at 3 t + c
+    double rx0 = 0.0;              // r_x = rx0 + t dx
     double ry = 0.0, rz = 0.0;
     double w = 0.0;    // y and z factors times the envelope's norm
 
@@ -54,22 +63,27 @@ namespace {
     }
   };
 
-  // Per-traversal scratch: factor rows, and per-row templates or accumulators (q = 3 t + c).
+  // Per-traversal scratch in rows of q = 3 t + c values (n points, the longest stencil row).
   struct Scratch {
-    explicit Scratch(int n) : x(n), y(n)
+    Scratch(int n, double dx) : x3(3 * size_t(n)), tdx(3 * size_t(n)), y(n), z(n)
     {
+      for (int q = 0; q < 3 * n; q++) tdx[q] = (q / 3) * dx;
       for (auto &a : rows) a.assign(3 * size_t(n), 0.0);
     }
-    std::vector<double> x, y;
-    std::vector<double> window, beta;    // sheared grids: a plane's x factors and beta^t
-    std::array<std::vector<double>, 6> rows;
+    std::vector<double> x3, tdx, y, z;             // tdx[3 t + c] = t dx: r_x - rx0 along a row
+    std::vector<double> window3, beta3, plane3;    // sheared grids (traverse)
+    std::array<std::vector<double>, 4> rows;       // moment patterns or accumulators
   };
 
   /* --------------------------------------------------------------------
      Visit every row of the stencil |r_x|, |r_y|, |r_z| <= half of a Gaussian of width sigma centred at
      p that lies in the slab. On a sheared grid x_ijk = lo + H (i/nx, j/ny, k/nz) the rows of plane k
      start at y = lo_y + k yz/nz, and row j at x = lo_x + j xy/ny + k xz/nz, so only the x factors'
-     centre moves from row to row; on an orthogonal grid they are computed once.
+     centre moves from row to row. The factors are computed once where they do not change: z for the
+     stencil, y for every plane when yz = 0, x for every row on an orthogonal grid. Sheared rows take
+     their x factors from a window holding every row of the plane, carried from row to row by
+     E_t(j+1) = E_t(j) a_j beta^t, a_{j+1} = a_j exp(-tau^2/s^2) (tau = xy/ny; no exponential per row),
+     since r_t(j) = r_t(0) + j tau.
   ---------------------------------------------------------------------- */
 
   template <class RowFn>
@@ -80,68 +94,81 @@ namespace {
     const double tilt_xy = box.xy / g.ny, tilt_xz = box.xz / g.nz, tilt_yz = box.yz / g.nz;
     const bool sheared = !box.orthogonal();
     const double s2 = sigma * sigma;
-    // sheared rows: the x factors over a window holding every row of the plane, carried from row to
-    // row by E_t(j+1) = E_t(j) a_j beta^t, a_{j+1} = a_j exp(-tau^2/s^2) (tau = xy/ny; no exponential
-    // per row), since r_t(j) = r_t(0) + j tau
-    const double beta = std::exp(-dx * tilt_xy / s2), a_step = std::exp(-tilt_xy * tilt_xy / s2);
-    bool x_known = false;
     Row row;
     row.nx = g.nx;
-    row.dx = dx;
-    row.x = scratch.x.data();
     int k_first, k_count;
     index_range(p[2], box.lo[2], dz, half, k_first, k_count);
-    for (int k = k_first; k < k_first + k_count; k++) {
+    gaussian_row(box.lo[2] + k_first * dz - p[2], dz, sigma, k_count, scratch.z.data());
+    if (!sheared) {
+      int first;
+      index_range(p[0], box.lo[0], dx, half, first, row.count);
+      row.i_first = wrap(first, g.nx);
+      row.rx0 = box.lo[0] + first * dx - p[0];
+      gaussian_row3(row.rx0, dx, sigma, row.count, scratch.x3.data());
+      row.x3 = scratch.x3.data();
+    }
+    const double beta = std::exp(-dx * tilt_xy / s2), a_step = std::exp(-tilt_xy * tilt_xy / s2);
+    int beta_known = 0;                                       // entries of beta3 filled
+    double y_known = std::nan(""), o_known = std::nan("");    // origins of the cached y, x rows
+    int j_first = 0, j_count = 0, w_first = 0, window = 0, jc_known = -1;
+    double ry0 = 0.0, a_first = 0.0;
+    for (int tk = 0; tk < k_count; tk++) {
+      const int k = k_first + tk;
       const int kl = wrap(k, g.nz) - g.z_begin;
       if (kl < 0 || kl >= g.z_count) continue;
       row.rz = box.lo[2] + k * dz - p[2];
-      const double wz = norm * std::exp(-0.5 * row.rz * row.rz / s2);
+      const double wz = norm * scratch.z[tk];
       const double y_origin = box.lo[1] + k * tilt_yz;
-      int j_first, j_count;
-      index_range(p[1], y_origin, dy, half, j_first, j_count);
-      const double ry0 = y_origin + j_first * dy - p[1];
-      gaussian_row(ry0, dy, sigma, j_count, scratch.y.data());
+      if (y_origin != y_known) {
+        index_range(p[1], y_origin, dy, half, j_first, j_count);
+        ry0 = y_origin + j_first * dy - p[1];
+        gaussian_row(ry0, dy, sigma, j_count, scratch.y.data());
+        y_known = y_origin;
+      }
+      if (j_count == 0) continue;
       double *plane = g.data + size_t(kl) * g.ny * g.nx_padded * 3;
-      int window = 0, w_first = 0;    // sheared: the plane's x window [w_first, w_first + window)
       double a = 0.0;
-      if (sheared && j_count > 0) {
-        int f0, c0, f1, c1;
+      if (sheared) {    // the plane's x window [w_first, w_first + window), at its first row
         const double o0 = box.lo[0] + j_first * tilt_xy + k * tilt_xz;
-        const double o1 = o0 + (j_count - 1) * tilt_xy;
-        index_range(p[0], o0, dx, half, f0, c0);
-        index_range(p[0], o1, dx, half, f1, c1);
-        w_first = std::min(f0, f1);
-        window = std::max(f0 + c0, f1 + c1) - w_first;
-        if (scratch.window.size() < size_t(window)) {
-          scratch.window.resize(window), scratch.beta.resize(window);
+        if (o0 != o_known || j_count != jc_known) {
+          int f0, c0, f1, c1;
+          index_range(p[0], o0, dx, half, f0, c0);
+          index_range(p[0], o0 + (j_count - 1) * tilt_xy, dx, half, f1, c1);
+          w_first = std::min(f0, f1);
+          window = std::max(f0 + c0, f1 + c1) - w_first;
+          if (scratch.plane3.size() < 3 * size_t(window)) {
+            scratch.plane3.resize(3 * size_t(window)), scratch.window3.resize(3 * size_t(window));
+            scratch.beta3.resize(3 * size_t(window));
+          }
+          const double r0 = o0 + w_first * dx - p[0];
+          gaussian_row3(r0, dx, sigma, window, scratch.plane3.data());
+          a_first = std::exp(-(2.0 * r0 * tilt_xy + tilt_xy * tilt_xy) / (2.0 * s2));
+          o_known = o0, jc_known = j_count;
         }
-        const double r0 = o0 + w_first * dx - p[0];
-        gaussian_row(r0, dx, sigma, window, scratch.window.data());
-        double b = 1.0;
-        for (int t = 0; t < window; t++, b *= beta) scratch.beta[t] = b;
-        a = std::exp(-(2.0 * r0 * tilt_xy + tilt_xy * tilt_xy) / (2.0 * s2));
+        for (; beta_known < window; beta_known++) {
+          const double b = beta_known == 0 ? 1.0 : scratch.beta3[3 * beta_known - 1] * beta;
+          scratch.beta3[3 * beta_known] = scratch.beta3[3 * beta_known + 1] =
+              scratch.beta3[3 * beta_known + 2] = b;
+        }
+        std::copy(scratch.plane3.begin(), scratch.plane3.begin() + 3 * window,
+                  scratch.window3.begin());
+        a = a_first;
       }
       int jw = wrap(j_first, g.ny);
       for (int tj = 0; tj < j_count; tj++, jw = (jw + 1 == g.ny) ? 0 : jw + 1) {
-        const int j = j_first + tj;
-        row.x_changed = sheared || !x_known;
-        if (row.x_changed) {
-          const double x_origin = box.lo[0] + j * tilt_xy + k * tilt_xz;
+        if (sheared) {
+          const double x_origin = box.lo[0] + (j_first + tj) * tilt_xy + k * tilt_xz;
           int first;
           index_range(p[0], x_origin, dx, half, first, row.count);
           row.i_first = wrap(first, g.nx);
           row.rx0 = x_origin + first * dx - p[0];
-          if (sheared) {
-            if (tj > 0) {
-              double *e = scratch.window.data();
-              const double *bt = scratch.beta.data();
-              for (int t = 0; t < window; t++) e[t] *= a * bt[t];
-              a *= a_step;
-            }
-            row.x = scratch.window.data() + (first - w_first);
-          } else
-            gaussian_row(row.rx0, dx, sigma, row.count, scratch.x.data());
-          x_known = true;
+          if (tj > 0) {
+            double *__restrict e = scratch.window3.data();
+            const double *__restrict bt = scratch.beta3.data();
+            for (int q = 0; q < 3 * window; q++) e[q] *= a * bt[q];
+            a *= a_step;
+          }
+          row.x3 = scratch.window3.data() + 3 * (first - w_first);
         }
         row.data = plane + size_t(jw) * g.nx_padded * 3;
         row.ry = ry0 + tj * dy;
@@ -225,31 +252,33 @@ void EnvelopeSpreader::set_particles(const PeriodicBox &box, const GridSlab &sla
 /* ----------------------------------------------------------------------
    spread: f(x) += F Delta_M + Delta_D A r,  A = -(S + (1/2) eps.T) / s_D^2  (eq. 3, 10, 30)
 
-   Each envelope's spreading part over its own stencil (truncation x its own width). Along a row only the x factors
-   and r_x vary, so with templates (q = 3t + c, rebuilt when the x factors change)
-     monopole: f_q += w M_q,                          M_q = x_t F_c
-     dipole:   f_q += w P_q + w r_y R_q + w r_z Z_q,  P_q = x_t r_x,t A_c0, R_q = x_t A_c1, Z_q = x_t A_c2
-   a contiguous update of one or three fused multiply-adds per value.
+   Each envelope's spreading part over its own stencil (truncation x its own width). Along a row the
+   x factors x_t and r_x = rx0 + t dx vary; with the moments laid out like the grid (q = 3 t + c:
+   F_c, and A_c0, A_c1, A_c2 for the dipole) every row is one contiguous update,
+     monopole: f_q += w x_t F_c,
+     dipole:   f_q += x_t (w (rx0 + t dx) A_c0 + w r_y A_c1 + w r_z A_c2),
+   with nothing to rebuild from row to row (sheared rows differ only in x_t and rx0).
 ------------------------------------------------------------------------- */
 
 void EnvelopeSpreader::spread(const Moments &m, GridSlab &grid) const
 {
   const bool dipole = m.torque != nullptr || m.stresslet != nullptr;
-  Scratch scratch(max_row_);
-  double *t0 = scratch.rows[0].data(), *t1 = scratch.rows[1].data(), *t2 = scratch.rows[2].data();
+  Scratch scratch(max_row_, dx_);
+  const int nq = 3 * max_row_;
+  double *f3 = scratch.rows[0].data(), *a0 = scratch.rows[1].data(), *a1 = scratch.rows[2].data(),
+         *a2 = scratch.rows[3].data();
+  const double *tdx = scratch.tdx.data();
   for (const Stencil &s : stencils_) {
     const int n = s.particle;
     if (m.force) {
       const double *f = m.force + 3 * n;
+      for (int q = 0; q < nq; q++) f3[q] = f[q % 3];
       traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_m, truncation_ * s.width_m, scratch,
                [&](const Row &row) {
-                 if (row.x_changed)
-                   for (int t = 0; t < row.count; t++)
-                     for (int c = 0; c < 3; c++) t0[3 * t + c] = row.x[t] * f[c];
                  const double w = row.w;
                  row.for_each_piece([&](double *__restrict g, int begin, int end) {
-                   const double *__restrict tm = t0;
-                   for (int q = begin; q < end; q++) g[q] += w * tm[q];
+                   const double *__restrict x = row.x3, *__restrict fc = f3;
+                   for (int q = begin; q < end; q++) g[q] += w * x[q] * fc[q];
                  });
                });
     }
@@ -263,22 +292,18 @@ void EnvelopeSpreader::spread(const Moments &m, GridSlab &grid) const
       a[5] += 0.5 * t[0], a[7] -= 0.5 * t[0];
     }
     const double scale = -1.0 / (s.width_d * s.width_d);
-    for (double &v : a) v *= scale;
+    for (int q = 0; q < nq; q++) {
+      const int c = q % 3;
+      a0[q] = scale * a[3 * c], a1[q] = scale * a[3 * c + 1], a2[q] = scale * a[3 * c + 2];
+    }
     traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_d, truncation_ * s.width_d, scratch,
              [&](const Row &row) {
-               if (row.x_changed)
-                 for (int t = 0; t < row.count; t++) {
-                   const double rx = row.rx0 + t * row.dx;
-                   for (int c = 0; c < 3; c++) {
-                     t0[3 * t + c] = row.x[t] * rx * a[3 * c];
-                     t1[3 * t + c] = row.x[t] * a[3 * c + 1];
-                     t2[3 * t + c] = row.x[t] * a[3 * c + 2];
-                   }
-                 }
-               const double w = row.w, wy = row.w * row.ry, wz = row.w * row.rz;
+               const double w = row.w, wx = row.w * row.rx0, wy = row.w * row.ry,
+                            wz = row.w * row.rz;
                row.for_each_piece([&](double *__restrict g, int begin, int end) {
-                 const double *__restrict p = t0, *__restrict r = t1, *__restrict z = t2;
-                 for (int q = begin; q < end; q++) g[q] += w * p[q] + wy * r[q] + wz * z[q];
+                 const double *__restrict x = row.x3, *__restrict t = tdx;
+                 for (int q = begin; q < end; q++)
+                   g[q] += x[q] * ((wx + w * t[q]) * a0[q] + wy * a1[q] + wz * a2[q]);
                });
              });
   }
@@ -287,80 +312,83 @@ void EnvelopeSpreader::spread(const Moments &m, GridSlab &grid) const
 /* ----------------------------------------------------------------------
    integrate: V = sum u Delta_M w;  M_cd = sum u_c r_d Delta_D w  ->  Omega, E  (eq. 8, 9, 11, 23)
 
-   Rows that share x factors (all rows of a particle on an orthogonal grid) first add up u_q weighted by
-   w, w r_y and w r_z; the x factors are applied once when they change and at the end ("flush").
+   The adjoint of spread, row by row into accumulators laid out like the grid (q = 3 t + c),
+     monopole: V_q += x_t w u_q,
+     dipole:   M0_q += x_t w (rx0 + t dx) u_q,  M1_q += x_t w r_y u_q,  M2_q += x_t w r_z u_q,
+   summed over t once per particle. On an orthogonal grid every row of a stencil has the same x_t and
+   rx0, which are then applied once, in that sum, instead of in every row.
 ------------------------------------------------------------------------- */
 
 void EnvelopeSpreader::integrate(const GridSlab &grid, const Averages &out) const
 {
   const bool dipole = out.angular_velocity != nullptr || out.strain_rate != nullptr;
-  Scratch scratch(max_row_);
-  double *s0 = scratch.rows[0].data(), *s1 = scratch.rows[1].data(), *s2 = scratch.rows[2].data();
-  double *s3 = scratch.rows[3].data();
+  const bool shared_x = box_.orthogonal();
+  Scratch scratch(max_row_, dx_);
+  const int nq = 3 * max_row_;
+  double *v3 = scratch.rows[0].data(), *m0 = scratch.rows[1].data(), *m1 = scratch.rows[2].data(),
+         *m2 = scratch.rows[3].data();
+  const double *tdx = scratch.tdx.data();
   for (const Stencil &s : stencils_) {
     const int n = s.particle;
     if (out.velocity) {
-      double v[3] = {0.0, 0.0, 0.0};
-      double *xm = s3;    // the x factors the accumulator was collected with
-      int count = 0;
-      auto flush = [&]() {
-        for (int t = 0; t < count; t++)
-          for (int c = 0; c < 3; c++) v[c] += xm[t] * s0[3 * t + c];
-        std::fill(s0, s0 + 3 * count,
-                  0.0);    // only these entries were written since the last flush
-      };
+      std::fill(v3, v3 + nq, 0.0);
+      const double *x_left = nullptr;    // shared_x: the x factors left out of the rows
       traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_m, truncation_ * s.width_m, scratch,
                [&](const Row &row) {
-                 if (row.x_changed) {
-                   flush();
-                   std::copy(row.x, row.x + row.count, xm);
-                   count = row.count;
-                 }
                  const double w = row.w;
-                 row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                   double *__restrict acc = s0;
-                   for (int q = begin; q < end; q++) acc[q] += w * g[q];
-                 });
+                 if (shared_x) {
+                   x_left = row.x3;
+                   row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                     double *__restrict acc = v3;
+                     for (int q = begin; q < end; q++) acc[q] += w * g[q];
+                   });
+                 } else
+                   row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                     const double *__restrict x = row.x3;
+                     double *__restrict acc = v3;
+                     for (int q = begin; q < end; q++) acc[q] += w * x[q] * g[q];
+                   });
                });
-      flush();
+      double v[3] = {0.0, 0.0, 0.0};
+      for (int q = 0; q < nq; q++) v[q % 3] += (x_left ? x_left[q] : 1.0) * v3[q];
       for (int c = 0; c < 3; c++) out.velocity[3 * n + c] += w_cell_ * v[c];
     }
     if (!dipole) continue;
-    double mom[9] = {0.0};
-    double *xd = s3;
-    int count = 0;
-    double rx0 = 0.0;
-    auto flush = [&]() {
-      for (int t = 0; t < count; t++) {
-        const double rx = rx0 + t * dx_;
-        for (int c = 0; c < 3; c++) {
-          mom[3 * c + 0] += xd[t] * rx * s0[3 * t + c];
-          mom[3 * c + 1] += xd[t] * s1[3 * t + c];
-          mom[3 * c + 2] += xd[t] * s2[3 * t + c];
-        }
-      }
-      std::fill(s0, s0 + 3 * count, 0.0), std::fill(s1, s1 + 3 * count, 0.0);
-      std::fill(s2, s2 + 3 * count, 0.0);
-    };
+    std::fill(m0, m0 + nq, 0.0), std::fill(m1, m1 + nq, 0.0), std::fill(m2, m2 + nq, 0.0);
+    const double *x_left = nullptr;    // shared_x: the x factors and rx0 left out of the rows
+    double rx_left = 0.0;
     traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_d, truncation_ * s.width_d, scratch,
              [&](const Row &row) {
-               if (row.x_changed) {
-                 flush();
-                 std::copy(row.x, row.x + row.count, xd);
-                 count = row.count;
-                 rx0 = row.rx0;
-               }
                const double w = row.w, wy = row.w * row.ry, wz = row.w * row.rz;
-               row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                 double *__restrict a = s0, *__restrict b = s1, *__restrict c = s2;
-                 for (int q = begin; q < end; q++) {
-                   a[q] += w * g[q];
-                   b[q] += wy * g[q];
-                   c[q] += wz * g[q];
-                 }
-               });
+               double *__restrict b0 = m0, *__restrict b1 = m1, *__restrict b2 = m2;
+               if (shared_x) {
+                 x_left = row.x3, rx_left = row.rx0;
+                 row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                   for (int q = begin; q < end; q++) {
+                     b0[q] += w * g[q];
+                     b1[q] += wy * g[q];
+                     b2[q] += wz * g[q];
+                   }
+                 });
+               } else {
+                 const double wx = row.w * row.rx0;
+                 row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                   const double *__restrict x = row.x3, *__restrict t = tdx;
+                   for (int q = begin; q < end; q++) {
+                     const double h = x[q] * g[q];
+                     b0[q] += (wx + w * t[q]) * h;
+                     b1[q] += wy * h;
+                     b2[q] += wz * h;
+                   }
+                 });
+               }
              });
-    flush();
+    double mom[9] = {0.0};    // M_cd = sum u_c r_d Delta_D w
+    for (int q = 0; q < nq; q++) {
+      const int c = q % 3;
+      const double x = x_left ? x_left[q] : 1.0, xr = x_left ? x * (rx_left + tdx[q]) : 1.0;
+      mom[3 * c] += xr * m0[q], mom[3 * c + 1] += x * m1[q], mom[3 * c + 2] += x * m2[q];
+    }
     const double scale = w_cell_ / (2.0 * s.width_d * s.width_d);
     if (out.angular_velocity) {    // (r x u) from M_cd = sum u_c r_d
       out.angular_velocity[3 * n + 0] += scale * (mom[7] - mom[5]);

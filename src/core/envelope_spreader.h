@@ -10,7 +10,9 @@
    the particle, with periodic wrap (a stencil wider than the cell visits a plane once per image, which is
    the periodic image sum).
    On a sheared grid x_ijk = lo + H (i/nx, j/ny, k/nz) the Gaussian still factorises into 1-D factors in
-   r_x, r_y, r_z; only the x factor's centre moves from row to row, so it is recomputed per row there.
+   r_x, r_y, r_z; only the x factor's centre moves from row to row, and the factors are carried from
+   row to row by a recurrence (no exponential per row). The moments are laid out like the grid's
+   interleaved components, so every row is one contiguous loop with nothing rebuilt per row.
 
    The dipole moment of particle n is G = S + (1/2) eps . T (eq. 10), spread as G_ij d/dx_j Delta_D, with
    d/dx_j Delta_D = -r_j / s_D^2 Delta_D (the spreading part's width). The integration returns
