@@ -172,32 +172,46 @@ const ResistancePolynomial &FcmResistanceTable::function(const std::string &name
   throw std::out_of_range("FCM resistance table: no function " + name + " at lambda " + buffer);
 }
 
-PairResistance FcmResistanceTable::kim_karrila_pair(double eps, double lambda) const
+FcmPairFunctions FcmResistanceTable::pair_functions(double lambda) const
+{
+  FcmPairFunctions out;
+  for (int b = 0; b < 4; b++)
+    for (int f = 0; f < 11; f++) {
+      const std::string name = name_of(f, b);
+      const int k = 11 * b + f;
+      if (contains(name, lambda)) {
+        out.coefficients_[k] = function(name, lambda).c;
+        out.factor_[k] = kFunctions[f].factor;
+        continue;
+      }
+      // X_{3-a,3-b}(lambda) = (-1)^p X_ab(1/lambda), p = 1 for B and G: the pair seen from the other
+      // sphere (a table for a2/a1 = 2 serves a2/a1 = 0.5 too)
+      const std::string mirror = name_of(f, 3 - b);
+      if (!contains(mirror, 1.0 / lambda)) {
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer,
+                      "FCM resistance table: no function %s at lambda %.10g nor %s at 1/lambda "
+                      "%.10g; generate them with fcm_resistance_table %.10g",
+                      name.c_str(), lambda, mirror.c_str(), 1.0 / lambda, lambda);
+        throw std::out_of_range(buffer);
+      }
+      const char letter = kFunctions[f].letter;
+      const double parity = (letter == 'B' || letter == 'G') ? -1.0 : 1.0;
+      out.coefficients_[k] = function(mirror, 1.0 / lambda).c;
+      out.factor_[k] = parity * kFunctions[f].factor;
+    }
+  return out;
+}
+
+PairResistance FcmPairFunctions::evaluate(double eps) const
 {
   PairResistance out{};
   for (int b = 0; b < 4; b++)
     for (int f = 0; f < 11; f++) {
-      const std::string name = name_of(f, b);
-      double v;
-      if (contains(name, lambda)) {
-        v = evaluate(name, eps, lambda);
-      } else {
-        // X_{3-a,3-b}(lambda) = (-1)^p X_ab(1/lambda), p = 1 for B and G: the pair seen from the
-        // other sphere (a table for a2/a1 = 2 serves a2/a1 = 0.5 too)
-        const std::string mirror = name_of(f, 3 - b);
-        if (!contains(mirror, 1.0 / lambda)) {
-          char buffer[160];
-          std::snprintf(buffer, sizeof buffer,
-                        "FCM resistance table: no function %s at lambda %.10g nor %s at 1/lambda "
-                        "%.10g; generate them with fcm_resistance_table %.10g",
-                        name.c_str(), lambda, mirror.c_str(), 1.0 / lambda, lambda);
-          throw std::out_of_range(buffer);
-        }
-        const char letter = kFunctions[f].letter;
-        const double parity = (letter == 'B' || letter == 'G') ? -1.0 : 1.0;
-        v = parity * evaluate(mirror, eps, 1.0 / lambda);
-      }
-      out.*kPairBlocks[b].*kFunctions[f].field = v * kFunctions[f].factor;
+      const int k = 11 * b + f;
+      const std::array<double, 5> &c = coefficients_[k];
+      out.*kPairBlocks[b].*kFunctions[f].field =
+          factor_[k] * (c[0] + eps * (c[1] + eps * (c[2] + eps * (c[3] + eps * c[4]))));
     }
   return out;
 }

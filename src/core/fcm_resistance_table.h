@@ -52,6 +52,19 @@ std::vector<std::string> fcm_resistance_names(const std::string &block_a = "11",
 // Throws std::invalid_argument for a name that is not X/Y/Z + 11/12/21/22 + A/B/C/G/H/M.
 double kim_karrila_factor(const std::string &name);
 
+// The 44 functions of a pair at one lambda, looked up once (FcmResistanceTable::pair_functions), so that
+// evaluating them is 44 quartics: the lubrication corrections of every pair and step use this.
+class FcmPairFunctions {
+ public:
+  // All four blocks at eps in Kim & Karrila's normalisation (for assemble_resistance).
+  PairResistance evaluate(double eps) const;
+
+ private:
+  friend class FcmResistanceTable;
+  std::array<std::array<double, 5>, 44> coefficients_{};    // block-major, ResistanceScalars order
+  std::array<double, 44> factor_{};    // table -> Kim & Karrila, times the parity rule's sign
+};
+
 class FcmResistanceTable {
  public:
   FcmResistanceTable() = default;
@@ -75,7 +88,12 @@ class FcmResistanceTable {
      functions at lambda, or else J&O's parity rule applied to the mirror block at 1/lambda (which is
      all a lambda = 1 table needs for its 21 and 22 blocks, and lets a table for 2 serve 0.5). Throws
      std::out_of_range when a function is missing both ways. */
-  PairResistance kim_karrila_pair(double eps, double lambda = 1.0) const;
+  PairResistance kim_karrila_pair(double eps, double lambda = 1.0) const
+  {
+    return pair_functions(lambda).evaluate(eps);
+  }
+  // The functions kim_karrila_pair() evaluates, resolved for this lambda (same exceptions).
+  FcmPairFunctions pair_functions(double lambda) const;
 
   // The function lines (no comments), one per function, in the stored order.
   void write(std::ostream &out, int digits = 8) const;

@@ -5,6 +5,24 @@
 
 namespace fcm {
 
+namespace {
+
+  // a - b scalar by scalar: the tensor forms are linear in the scalars, so R_exact - R_FCM is
+  // assembled once, from the difference of the scalars
+  PairResistance difference(PairResistance a, const PairResistance &b)
+  {
+    for (auto block :
+         {&PairResistance::s11, &PairResistance::s12, &PairResistance::s21, &PairResistance::s22})
+      for (auto field : {&ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB,
+                         &ResistanceScalars::XC, &ResistanceScalars::YC, &ResistanceScalars::XG,
+                         &ResistanceScalars::YG, &ResistanceScalars::YH, &ResistanceScalars::XM,
+                         &ResistanceScalars::YM, &ResistanceScalars::ZM})
+        (a.*block).*field -= (b.*block).*field;
+    return a;
+  }
+
+}    // namespace
+
 LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floor) :
     fcm_(std::move(fcm_table)), gap_floor_(gap_floor)
 {
@@ -12,10 +30,15 @@ LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floo
     throw std::invalid_argument("the lubrication gap floor must be positive");
 }
 
-const ExactResistance &LubricationModel::exact(double lambda) const
+const LubricationModel::SizeRatio &LubricationModel::size_ratio(double lambda) const
 {
-  auto it = exact_.find(lambda);
-  if (it == exact_.end()) it = exact_.emplace(lambda, std::make_unique<ExactResistance>(lambda)).first;
+  auto it = ratios_.find(lambda);
+  if (it == ratios_.end())
+    it = ratios_
+             .emplace(lambda,
+                      std::make_unique<SizeRatio>(
+                          SizeRatio{ExactResistance(lambda), fcm_.pair_functions(lambda)}))
+             .first;
   return *it->second;
 }
 
@@ -26,9 +49,9 @@ PairMatrix LubricationModel::correction(double a1, double a2, const double r[3],
   if (eps > FIT_RANGE || dist == 0.0) return PairMatrix::Zero();
   const double held = std::max(eps, gap_floor_);
   const double lambda = a2 / a1;
-  const PairResistance exact_pair = exact(lambda).evaluate(held);
-  const PairResistance fcm_pair = fcm_.kim_karrila_pair(held, lambda);
-  return assemble_resistance(exact_pair, a1, a2, r, mu) - assemble_resistance(fcm_pair, a1, a2, r, mu);
+  const SizeRatio &ratio = size_ratio(lambda);
+  return assemble_resistance(difference(ratio.exact.evaluate(held), ratio.fcm.evaluate(held)), a1,
+                             a2, r, mu);
 }
 
 }    // namespace fcm

@@ -33,11 +33,16 @@ class LubricationModel {
   double gap_floor() const { return gap_floor_; }
 
  private:
-  const ExactResistance &exact(double lambda) const;
+  // both resistances of one size ratio, set up on first use
+  struct SizeRatio {
+    ExactResistance exact;
+    FcmPairFunctions fcm;
+  };
+  const SizeRatio &size_ratio(double lambda) const;
 
   FcmResistanceTable fcm_;
   double gap_floor_;
-  mutable std::map<double, std::unique_ptr<ExactResistance>> exact_;    // one per size ratio
+  mutable std::map<double, std::unique_ptr<SizeRatio>> ratios_;
 };
 
 }    // namespace fcm

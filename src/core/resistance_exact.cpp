@@ -485,31 +485,23 @@ ExactResistance::ExactResistance(double lambda) : lambda_(lambda)
   blocks_[3] = swapped[0];
   for (int b = 2; b < 4; ++b)
     for (std::size_t i = 0; i < kKinds.size(); ++i) blocks_[b][i].sign *= kKinds[i].parity_sign;
+  std::size_t rows = 0;
+  for (const Block &block : blocks_)
+    for (const Scalar &f : block) rows = std::max(rows, f.residual.size() + 1);
+  series_.assign(rows, std::array<double, kLanes>{});
+  for (int b = 0; b < 4; ++b)
+    for (std::size_t i = 0; i < kFields.size(); ++i) {
+      const Scalar &f = blocks_[b][i];
+      const std::size_t k = 11 * b + i;
+      for (std::size_t m = 0; m < f.residual.size(); ++m) series_[m][k] = f.residual[m];
+      series_[f.residual.size()][k] = f.tail;
+    }
 }
 
 double ExactResistance::Scalar::near_field(double xi) const
 {
   const double ln = -std::log(xi);
   return sign * (h1 / xi + h2 * ln + constant + h3 * xi * ln);
-}
-
-double ExactResistance::Scalar::series(double xi) const
-{
-  const double s = 2.0 + xi, x = 2.0 / s;
-  const double s1 = (xi / s) * ((4.0 + xi) / s);    // 1 - x^2, free of cancellation and overflow
-  double singular;
-  if (parity == 0) {
-    const double ln_s1 = std::log(s1);
-    singular = h1 / s1 - h2 * ln_s1 - h3 * s1 * ln_s1;
-  } else {
-    const double big_l = std::log((4.0 + xi) / xi);    // ln((1+x)/(1-x))
-    singular = h1 * x / s1 + h2 * big_l + h3 * (s1 * big_l + 2.0 * x);
-  }
-  // Horner in x^2, starting from the tail estimate as the coefficient of the next order.
-  double sum = tail;
-  for (auto r = residual.rbegin(); r != residual.rend(); ++r) sum = sum * x * x + *r;
-  if (parity == 1) sum *= x;
-  return sign * (singular + sum);
 }
 
 PairResistance ExactResistance::evaluate(double xi) const
@@ -519,10 +511,28 @@ PairResistance ExactResistance::evaluate(double xi) const
                                 " must be finite and > 0");
   PairResistance out;
   ResistanceScalars *blocks[4] = {&out.s11, &out.s12, &out.s21, &out.s22};
+  if (xi < near_limit_) {
+    for (int b = 0; b < 4; ++b)
+      for (std::size_t i = 0; i < kFields.size(); ++i)
+        blocks[b]->*kFields[i] = blocks_[b][i].near_field(xi);
+    return out;
+  }
+  const double s = 2.0 + xi, x = 2.0 / s, x2 = x * x;
+  const double s1 = (xi / s) * ((4.0 + xi) / s);    // 1 - x^2, free of cancellation and overflow
+  const double ln_s1 = std::log(s1);
+  const double big_l = std::log((4.0 + xi) / xi);    // ln((1+x)/(1-x))
+  // the residual series of all 44 scalars, Horner in x^2 from the top order (tails included)
+  std::array<double, kLanes> sum{};
+  for (auto row = series_.rbegin(); row != series_.rend(); ++row)
+    for (int k = 0; k < kLanes; ++k) sum[k] = sum[k] * x2 + (*row)[k];
   for (int b = 0; b < 4; ++b)
     for (std::size_t i = 0; i < kFields.size(); ++i) {
       const Scalar &f = blocks_[b][i];
-      blocks[b]->*kFields[i] = xi < near_limit_ ? f.near_field(xi) : f.series(xi);
+      const double series = sum[11 * b + i];
+      const double value = f.parity == 0
+          ? f.h1 / s1 - f.h2 * ln_s1 - f.h3 * s1 * ln_s1 + series
+          : f.h1 * x / s1 + f.h2 * big_l + f.h3 * (s1 * big_l + 2.0 * x) + x * series;
+      blocks[b]->*kFields[i] = f.sign * value;
     }
   return out;
 }

@@ -72,14 +72,18 @@ class ExactResistance {
     std::vector<double> residual;
 
     double near_field(double xi) const;
-    double series(double xi) const;
   };
   using Block = std::array<Scalar, 11>;    // in the order of ResistanceScalars
+  static constexpr int kLanes = 48;        // the 4 x 11 scalars, padded for the vector units
 
   static std::array<Block, 2> blocks_for(double lambda);    // the 11 and 12 blocks
 
   double lambda_, near_limit_;
   std::array<Block, 4> blocks_;    // 11, 12, 21, 22
+  // The 44 series side by side, summed together by one Horner recurrence in x^2 (independent
+  // chains the vector units run at once): series_[m][k] is the coefficient of x^(2m) of scalar k
+  // (block-major), the tail estimate one order above its last residual, zero above that.
+  std::vector<std::array<double, kLanes>> series_;
 };
 
 }    // namespace fcm

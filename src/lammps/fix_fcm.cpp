@@ -185,6 +185,7 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
   try {
     options->validate();
     mobility = std::make_unique<fcm::FcmMobility>(world, *options);
+    pairs = std::make_unique<fcm::LubricationPairs>();
   } catch (std::invalid_argument &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
@@ -489,7 +490,7 @@ void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
     double r[3];
   };
   const double *h = domain->h, *hi = domain->h_inv;
-  std::vector<Pair> pairs;
+  std::vector<Pair> found;
   for (size_t k = 0; k < recv.size(); k += 5) {
     const int i = slot_of(recv[k]), j = slot_of(recv[k + 1]);
     if (i < 0 || j < 0) continue;    // a pair with an atom outside the fix group
@@ -503,18 +504,48 @@ void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
     const double n2 = std::round(ghost[2] * hi[2]);
     const double n1 = std::round(ghost[1] * hi[1] + ghost[2] * hi[3]);
     const double n0 = std::round(ghost[0] * hi[0] + ghost[1] * hi[5] + ghost[2] * hi[4]);
-    pairs.push_back({a,
+    found.push_back({a,
                      b,
                      {d[0] + n0 * h[0] + n1 * h[5] + n2 * h[4], d[1] + n1 * h[1] + n2 * h[3],
                       d[2] + n2 * h[2]}});
   }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair &p, const Pair &q) {
+  std::sort(found.begin(), found.end(), [](const Pair &p, const Pair &q) {
     return std::tie(p.a, p.b, p.r[0], p.r[1], p.r[2]) < std::tie(q.a, q.b, q.r[0], q.r[1], q.r[2]);
   });
-  for (const Pair &p : pairs) {
+  for (const Pair &p : found) {
     first.push_back(p.a), second.push_back(p.b);
     sep.insert(sep.end(), p.r, p.r + 3);
   }
+}
+
+/* ----------------------------------------------------------------------
+   R^L (eq. 44) of every gathered near pair, on every rank: each rank evaluates a contiguous share and
+   one MPI_Allgatherv gives every rank all of them (the PCG runs replicated, ARCHITECTURE.md). A block
+   is computed from the same gathered numbers by whichever rank holds it, so the result does not
+   depend on the rank count.
+------------------------------------------------------------------------- */
+
+void FixFCM::lubrication_blocks(const std::vector<double> &sep, fcm::LubricationPairs &pairs) const
+{
+  const int nprocs = comm->nprocs, me = comm->me;
+  const size_t npairs = pairs.first.size();
+  constexpr int block = fcm::PairMatrix::SizeAtCompileTime;
+  std::vector<int> counts(nprocs), displs(nprocs);
+  for (int r = 0; r < nprocs; r++) {
+    const size_t begin = npairs * r / nprocs, end = npairs * (r + 1) / nprocs;
+    counts[r] = static_cast<int>(end - begin) * block;
+    displs[r] = static_cast<int>(begin) * block;
+  }
+  // headroom, so that a pair count that creeps up does not reallocate (and fault in) the blocks each step
+  if (pairs.correction.capacity() < npairs) pairs.correction.reserve(npairs + npairs / 4);
+  pairs.correction.resize(npairs);
+  const auto *model = lub_pair->lubrication_model();
+  for (size_t p = npairs * me / nprocs; p < npairs * (me + 1) / nprocs; p++)
+    pairs.correction[p] = model->correction(gradius[pairs.first[p]], gradius[pairs.second[p]],
+                                            sep.data() + 3 * p, options->viscosity);
+  if (nprocs > 1)
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, pairs.correction.data()->data(),
+                   counts.data(), displs.data(), MPI_DOUBLE, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -562,13 +593,15 @@ void FixFCM::solve(bool describe_only)
   });
   std::vector<int> first, second;
   std::vector<double> separation;
+  double pair_start = platform::walltime();
   if (lub_pair) gather_pairs(first, second, separation);
+  timing.pair_seconds += platform::walltime() - pair_start;
   facts.lubrication_requested = lub_pair != nullptr;
   facts.near_pairs = static_cast<int>(first.size());
   const fcm::SolvePlan plan = fcm::SolvePlan::decide(facts);
 
   fcm::SolveReport report;
-  fcm::LubricationPairs pairs;
+  pairs->first.clear(), pairs->second.clear(), pairs->correction.clear();
   try {
     mobility->set_configuration(box, n, gx.data(), gradius.data());
     if (!setup_logged) {
@@ -577,16 +610,15 @@ void FixFCM::solve(bool describe_only)
     }
     if (describe_only) return;
     if (plan.lubrication) {
-      pairs.first = first, pairs.second = second;
-      pairs.correction.resize(first.size());
-      for (size_t p = 0; p < first.size(); p++)
-        pairs.correction[p] = lub_pair->lubrication_model()->correction(
-            gradius[first[p]], gradius[second[p]], separation.data() + 3 * p, options->viscosity);
+      pair_start = platform::walltime();
+      pairs->first = first, pairs->second = second;
+      lubrication_blocks(separation, *pairs);
+      timing.pair_seconds += platform::walltime() - pair_start;
     }
     problem.force = plan.forces ? gforce.data() : nullptr;
     problem.torque = plan.torques ? gtorque.data() : nullptr;
     problem.radius = gradius.data();
-    report = fcm::solve_lubricated(*mobility, problem, pairs,
+    report = fcm::solve_lubricated(*mobility, problem, *pairs,
                                    {gstress.data(), gbasis.data(), gvel.data(), gomega.data()},
                                    plan.stresslets);
   } catch (std::exception &e) {
@@ -635,7 +667,7 @@ void FixFCM::solve(bool describe_only)
   const double to_pressure = force->nktv2p / domain->xprd / domain->yprd / domain->zprd;
   for (int q = 0; q < 6; q++) vector[2 + q] = to_pressure * stress[q];
   vector[8] = report.applies;
-  vector[9] = static_cast<double>(pairs.size());
+  vector[9] = static_cast<double>(pairs->size());
   timing.seconds += platform::walltime() - start;
 }
 
@@ -660,11 +692,12 @@ void FixFCM::log_timing() const
     text += fmt::format(
         "; {} step solves, {:.3g} PCG iterations and {:.3g} mobility applies per solve, {:.4g} s "
         "per solve\n  per solve: spread {:.3g} s, forward FFT {:.3g}, projection {:.3g}, inverse "
-        "FFT {:.3g}, integrate {:.3g}, reduce {:.3g}; outside the applies {:.3g} (gathers, "
-        "lubrication blocks, PCG vectors)",
+        "FFT {:.3g}, integrate {:.3g}, reduce {:.3g}; outside the applies {:.3g}, of which near "
+        "pairs (gather, R^L blocks) {:.3g}",
         timing.solves, timing.iterations * per, timing.applies * per, timing.seconds * per,
         t.spread * per, t.forward_fft * per, t.project * per, t.backward_fft * per,
-        t.integrate * per, t.reduce * per, (timing.seconds - t.total()) * per);
+        t.integrate * per, t.reduce * per, (timing.seconds - t.total()) * per,
+        timing.pair_seconds * per);
   }
   utils::logmesg(lmp, text + "\n");
 }

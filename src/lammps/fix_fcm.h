@@ -16,6 +16,7 @@ namespace fcm {
 class FcmMobility;
 struct FcmOptions;
 struct SolvePlan;
+struct LubricationPairs;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
@@ -56,6 +57,9 @@ class FixFCM : public Fix {
 
   std::unique_ptr<fcm::FcmOptions> options;
   std::unique_ptr<fcm::FcmMobility> mobility;
+  // this step's near pairs and their R^L blocks (about 4 kB a pair), kept from step to step so that
+  // the blocks' memory is reused rather than allocated and faulted in again
+  std::unique_ptr<fcm::LubricationPairs> pairs;
   double mu_user;        // viscosity as given (pressure x time units)
   int order;             // Integrator
   int stresslet_flag;    // user's stresslet yes|no
@@ -74,7 +78,8 @@ class FixFCM : public Fix {
   struct RunTiming {
     int solves = 0;
     long applies = 0, iterations = 0;
-    double seconds = 0.0;    // the whole solve(): gathers, lubrication blocks, PCG, write-back
+    double seconds = 0.0;         // the whole solve(): gathers, lubrication blocks, PCG, write-back
+    double pair_seconds = 0.0;    // near pairs: their gather and the R^L blocks
     double setup_seconds = 0.0;
     long setup_iterations = 0;
   } timing;
@@ -88,6 +93,7 @@ class FixFCM : public Fix {
   void solve(bool describe_only = false);    // describe_only: plan and log the solve, do not run it
   void gather();
   void gather_pairs(std::vector<int> &first, std::vector<int> &second, std::vector<double> &sep);
+  void lubrication_blocks(const std::vector<double> &sep, fcm::LubricationPairs &pairs) const;
   class PairFCMLub *lub_pair;    // the pair style that supplies the lubrication pairs, or null
   void imposed_gradient(double g[3][3]) const;
   void streaming_velocity(const double *x, double *u) const;
