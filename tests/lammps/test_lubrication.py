@@ -131,13 +131,22 @@ class StiffCases(unittest.TestCase):
                     for o in (0.0, 0.5):
                         p = [-half + (q + o + 0.25) * cell + rng.uniform(-0.02, 0.02) for q in (i, j, k)]
                         atoms.append((p[0], p[1], p[2], a))
-        run = run_lmp(scene(atoms, half=half, grid=24, extra="fix fall all addforce 0 0 -1\n"))
-        thermo = run.thermo()[-1]
-        print(f"dense packing phi 0.5, {len(atoms)} spheres: {int(thermo['f_hydro[10]'])} pairs, "
-              f"{int(thermo['f_hydro[1]'])} iterations, residual {thermo['f_hydro[2]']:.1e}")
-        self.assertLessEqual(thermo["f_hydro[2]"], 1e-8)
-        self.assertLess(thermo["f_hydro[1]"], 100)
-        self.assertGreater(thermo["f_hydro[10]"], len(atoms))
+        dumps = []
+        for nprocs in (1, 3):    # 3 ranks: each evaluates an uneven share of the R^L blocks
+            run = run_lmp(scene(atoms, half=half, grid=24, extra="fix fall all addforce 0 0 -1\n"),
+                          nprocs=nprocs)
+            thermo = run.thermo()[-1]
+            print(f"dense packing phi 0.5, {len(atoms)} spheres, {nprocs} ranks: "
+                  f"{int(thermo['f_hydro[10]'])} pairs, {int(thermo['f_hydro[1]'])} iterations, "
+                  f"residual {thermo['f_hydro[2]']:.1e}")
+            self.assertLessEqual(thermo["f_hydro[2]"], 1e-8)
+            self.assertLess(thermo["f_hydro[1]"], 100)
+            self.assertGreater(thermo["f_hydro[10]"], len(atoms))
+            dumps.append(read_dump(run.path("out.dump")))
+        scale = max(abs(a[k]) for a in dumps[0] for k in ("vx", "vy", "vz"))
+        worst = max(abs(a[k] - b[k]) for a, b in zip(*dumps) for k in ("vx", "vy", "vz", "omegax"))
+        print(f"dense packing: 1 against 3 ranks, max velocity difference {worst / scale:.1e} of max |v|")
+        self.assertLess(worst, 1e-8 * scale)
 
     def test_nonconvergence_is_reported(self):
         atoms = [(-1.005, 0, 0, 1.0), (1.005, 0, 0, 1.0), (0.0, 2.2, 0.0, 1.0)]
