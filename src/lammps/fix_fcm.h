@@ -52,8 +52,17 @@ class FixFCM : public Fix {
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
   enum { NVECTOR = 10 };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), its traceless-basis coefficients
-  // (the PCG's warm start), and the velocity history (newest first, in the unwrapped frame)
-  enum { COL_STRESS = 0, COL_BASIS = 6, COL_HISTORY = 11, NHISTORY = 4, NSTATE = 23 };
+  // (the PCG's warm start), the velocity history (newest first, in the unwrapped frame), and the warm
+  // start of the solve before (S_tot basis, V - V_inf, Omega - Omega_inf; NaN when there was none)
+  enum {
+    COL_STRESS = 0,
+    COL_BASIS = 6,
+    COL_HISTORY = 11,
+    NHISTORY = 4,
+    COL_PREVIOUS = 23,
+    NWARM = 11,
+    NSTATE = 34
+  };
 
   std::unique_ptr<fcm::FcmOptions> options;
   std::unique_ptr<fcm::FcmMobility> mobility;
@@ -87,6 +96,9 @@ class FixFCM : public Fix {
   // gathered particles in tag order, identical on every rank (gvel, gomega: V - V_inf, Omega - Omega_inf)
   std::vector<tagint> gtag;
   std::vector<double> gx, gradius, gforce, gtorque, gbasis, gvel, gomega, gstress;
+  // warm starts (NWARM per particle, in the order of COL_PREVIOUS): the solve before's, and this
+  // solve's as gathered (before extrapolate_warm_start), which becomes the next solve's previous one
+  std::vector<double> gwarm_previous, gwarm_gathered;
   std::vector<int> local_index;    // gathered position of each local group atom (-1 otherwise)
   std::vector<double> lamda;       // fractional coordinates at the end of final_integrate
 
@@ -94,6 +106,7 @@ class FixFCM : public Fix {
   void gather();
   void gather_pairs(std::vector<int> &first, std::vector<int> &second, std::vector<double> &sep);
   void lubrication_blocks(const std::vector<double> &sep, fcm::LubricationPairs &pairs) const;
+  void extrapolate_warm_start();
   class PairFCMLub *lub_pair;    // the pair style that supplies the lubrication pairs, or null
   void imposed_gradient(double g[3][3]) const;
   void streaming_velocity(const double *x, double *u) const;
