@@ -79,8 +79,8 @@ void rotation_rate(const double g[3][3], double w[3])
 
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::FcmOptions), mu_user(0.0), order(AB4), stresslet_flag(1),
-    converge_error(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
-    setup_logged(false), lub_pair(nullptr)
+    extrapolate_flag(1), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
+    history_dt(0.0), restored(false), setup_logged(false), lub_pair(nullptr)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -141,6 +141,16 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "split") {
       need(1, "split");
       options->envelope_split = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "warmstart") {
+      need(1, "warmstart");
+      const std::string v = arg[iarg + 1];
+      if (v == "extrapolate")
+        extrapolate_flag = 1;
+      else if (v == "last")
+        extrapolate_flag = 0;
+      else
+        error->all(FLERR, "Fix fcm warmstart {} unknown: use extrapolate or last", v);
       iarg += 2;
     } else if (key == "stresslet") {
       need(1, "stresslet");
@@ -562,6 +572,7 @@ void FixFCM::lubrication_blocks(const std::vector<double> &sep, fcm::Lubrication
 
 void FixFCM::extrapolate_warm_start()
 {
+  if (!extrapolate_flag) return;
   const int n = static_cast<int>(gradius.size());
   for (int s = 0; s < n; s++) {
     const double *cur = gwarm_gathered.data() + size_t(NWARM) * s;

@@ -69,16 +69,17 @@ class FixFCM : public Fix {
   // this step's near pairs and their R^L blocks (about 4 kB a pair), kept from step to step so that
   // the blocks' memory is reused rather than allocated and faulted in again
   std::unique_ptr<fcm::LubricationPairs> pairs;
-  double mu_user;        // viscosity as given (pressure x time units)
-  int order;             // Integrator
-  int stresslet_flag;    // user's stresslet yes|no
-  int converge_error;    // 1: a PCG that does not converge is an error, 0: a warning
-  int flow_flag;         // user gave a constant velocity gradient
-  double flow[3][3];     // g_ij, u_inf_i = g_ij x_j
-  double **state;        // NSTATE columns per atom
-  int nhistory;          // valid entries of the velocity history
-  double history_dt;     // time step the history was built with
-  bool restored;         // state came from a restart file: the first setup keeps it
+  double mu_user;          // viscosity as given (pressure x time units)
+  int order;               // Integrator
+  int stresslet_flag;      // user's stresslet yes|no
+  int extrapolate_flag;    // warmstart extrapolate (1) or last (0)
+  int converge_error;      // 1: a PCG that does not converge is an error, 0: a warning
+  int flow_flag;           // user gave a constant velocity gradient
+  double flow[3][3];       // g_ij, u_inf_i = g_ij x_j
+  double **state;          // NSTATE columns per atom
+  int nhistory;            // valid entries of the velocity history
+  double history_dt;       // time step the history was built with
+  bool restored;           // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
 

@@ -16,7 +16,10 @@ jumps from +1/2 to -1/2 once), and write_restart in the middle (step 60) continu
   with a tolerance of 1e-10 (measured 6e-14 to 8e-14: the dense suspension's dynamics grow the 1e-15 seed by
   a factor of about 50 in 60 steps; 17 to 21 of the 128 atoms are touched);
 * the control without the round trip, the same suspension and fix fcm restart in a fixed orthogonal box with
-  a force on half the spheres, is bit-identical at the end (%.17g dumps compared as text)."""
+  a force on half the spheres, is bit-identical at the end (%.17g dumps compared as text).
+
+And the PCG start: the default warm start, extrapolated from the last two solves, against `warmstart last`
+on the same sheared run: the same stress to the tolerance, in fewer iterations."""
 
 import math
 import os
@@ -165,6 +168,29 @@ class ShearedLongRun(unittest.TestCase):
         self.assertGreater(moved, 1e-3, "nothing moved: the comparison would prove nothing")
         self.assertEqual(a[steps], b[steps], "the continued trajectory differs from the uninterrupted one")
         self.assertEqual(straight.thermo()[-1], resumed.thermo()[-1])
+
+
+class WarmStart(unittest.TestCase):
+    def test_extrapolated_warm_start_takes_fewer_iterations(self):
+        rows = {}
+        for start in ("extrapolate", "last"):
+            with tempfile.TemporaryDirectory() as work:
+                make_data(work, "s.data", True)
+                script = f"""units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+read_data {os.path.join(work, "s.data")}
+{common(True)}run 100
+""".replace("integrator ab4", f"integrator ab4 warmstart {start}")
+                rows[start] = run_lmp(script).thermo()[1:]    # the step solves
+        it = {k: sum(r["f_hydro[1]"] for r in v) for k, v in rows.items()}
+        stress = {k: sum(r["f_hydro[6]"] for r in v) / len(v) for k, v in rows.items()}
+        print(f"warm start over 100 steps (every 5th): {it['extrapolate']:.0f} PCG iterations extrapolated, "
+              f"{it['last']:.0f} from the last solve; mean sigma_xy {stress['extrapolate']:.6f} / "
+              f"{stress['last']:.6f}")
+        self.assertLess(it["extrapolate"], 0.9 * it["last"])    # measured 139 against 173
+        self.assertAlmostEqual(stress["extrapolate"] / stress["last"], 1.0, delta=1e-3)
 
 
 if __name__ == "__main__":
