@@ -339,6 +339,8 @@ class BadInput(unittest.TestCase):
         self.expect_error(base + "fix hydro all fcm mu 1 grid 2 32 32\nrun 0\n", "at least 4 points")
         self.expect_error(base + "fix hydro all fcm mu 1 grid 8 8 8\nrun 0\n", "grid too coarse")
         self.expect_error(base + "fix hydro all fcm mu 1 grid 32 32 32 wobble 1\nrun 0\n", "Unknown fix fcm keyword")
+        self.expect_error(base + "fix hydro all fcm mu 1 grid 32 32 32 warmstart guess\nrun 0\n",
+                          "use extrapolate or last")
         self.expect_error(base + "fix hydro all fcm mu 1 grid 32 32 32 flow 1 0 0 0 0 0 0 0 0\nrun 0\n",
                           "traceless")
         self.expect_error(base + "fix hydro all fcm mu 1 grid 32 32 32\nfix move all nve/sphere\nrun 0\n",
