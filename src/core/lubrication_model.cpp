@@ -54,4 +54,22 @@ PairMatrix LubricationModel::correction(double a1, double a2, const double r[3],
                              a2, r, mu);
 }
 
+std::array<double, 6> LubricationModel::held_flow_shift(double a1, double a2, const double r[3],
+                                                        const double grad[9]) const
+{
+  std::array<double, 6> shift{};
+  const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double eps = 2.0 * (dist - a1 - a2) / (a1 + a2);
+  if (!(eps < gap_floor_) || dist == 0.0) return shift;
+  const double stretch = 0.5 * ((a1 + a2) * (1.0 + 0.5 * gap_floor_) - dist) / dist;
+  // sphere 1 moves by -stretch r, sphere 2 by +stretch r
+  for (int i = 0; i < 3; i++) {
+    double g_r = 0.0;
+    for (int j = 0; j < 3; j++) g_r += grad[3 * i + j] * r[j];
+    shift[i] = -stretch * g_r;
+    shift[3 + i] = stretch * g_r;
+  }
+  return shift;
+}
+
 }    // namespace fcm

@@ -14,6 +14,7 @@
 #include "lubrication_solver.h"
 #include "resistance_exact.h"
 
+#include <array>
 #include <map>
 #include <memory>
 
@@ -29,6 +30,14 @@ class LubricationModel {
   // R^L for radii a1, a2 and separation r (vector from sphere 1 to sphere 2), viscosity mu; zero beyond
   // the fit range. Throws std::out_of_range when the table has no functions for a2/a1.
   PairMatrix correction(double a1, double a2, const double r[3], double mu) const;
+
+  // For a pair below the gap floor, whose R^L is that of the floor's separation r_h = (a1 + a2)(1 +
+  // gap_floor / 2): the imposed-flow velocities at centres moved apart symmetrically to r_h less those at
+  // the real centres, grad (x_h - x) for sphere 1, then sphere 2 (grad: u_inf,i = grad[3 i + j] x_j).
+  // Taken at the real centres instead, the flow would drive the pair at grad . (r_h - r) relative to
+  // what R^L describes, deeper into overlap in extension. Zero at or above the floor.
+  std::array<double, 6> held_flow_shift(double a1, double a2, const double r[3],
+                                        const double grad[9]) const;
 
   double gap_floor() const { return gap_floor_; }
 

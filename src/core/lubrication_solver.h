@@ -24,6 +24,7 @@
 #include "pair_tensors.h"
 #include "stresslet_solver.h"
 
+#include <array>
 #include <vector>
 
 namespace fcm {
@@ -31,6 +32,10 @@ namespace fcm {
 struct LubricationPairs {
   std::vector<int> first, second;        // particle indices
   std::vector<PairMatrix> correction;    // R^L of each pair
+  // Pairs held at the gap floor (lubrication_model.h): their R^L describes the pair at the floor's
+  // separation, so the imposed flow acts on them as there, V_inf(x_held) - V_inf(x) for the first
+  // sphere, then the second (LubricationModel::held_flow_shift). Empty: none held.
+  std::vector<std::array<double, 6>> flow_shift;
   size_t size() const { return first.size(); }
 };
 

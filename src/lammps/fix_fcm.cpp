@@ -639,7 +639,7 @@ void FixFCM::solve(bool describe_only)
   const fcm::SolvePlan plan = fcm::SolvePlan::decide(facts);
 
   fcm::SolveReport report;
-  pairs->first.clear(), pairs->second.clear(), pairs->correction.clear();
+  pairs->first.clear(), pairs->second.clear(), pairs->correction.clear(), pairs->flow_shift.clear();
   try {
     mobility->set_configuration(box, n, gx.data(), gradius.data());
     if (!setup_logged) {
@@ -651,6 +651,20 @@ void FixFCM::solve(bool describe_only)
       pair_start = platform::walltime();
       pairs->first = first, pairs->second = second;
       lubrication_blocks(separation, *pairs);
+      const double grad[9] = {g[0][0], g[0][1], g[0][2], g[1][0], g[1][1],
+                              g[1][2], g[2][0], g[2][1], g[2][2]};
+      pairs->flow_shift.clear();
+      const auto *model = lub_pair->lubrication_model();
+      for (size_t p = 0; p < first.size(); p++) {
+        const auto shift = model->held_flow_shift(gradius[first[p]], gradius[second[p]],
+                                                  separation.data() + 3 * p, grad);
+        if (std::all_of(shift.begin(), shift.end(), [](double v) {
+              return v == 0.0;
+            }))
+          continue;
+        pairs->flow_shift.resize(first.size());
+        pairs->flow_shift[p] = shift;
+      }
       timing.pair_seconds += platform::walltime() - pair_start;
     }
     problem.force = plan.forces ? gforce.data() : nullptr;

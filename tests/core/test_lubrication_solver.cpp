@@ -3,13 +3,17 @@
 
 #include "mobility_fixture.h"
 
+#include "lubrication_model.h"
 #include "lubrication_solver.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 
 using namespace fcmtest;
 
@@ -154,4 +158,29 @@ TEST(LubricationSolver, WithoutPairsItIsTheStressletSolve)
   fcm::solve_lubricated(m, pb, {}, {s2.data(), d2.data(), v2.data(), w2.data()}, true);
   for (int q = 0; q < 3 * n; q++) EXPECT_EQ(v1[q], v2[q]);
   for (int q = 0; q < 5 * n; q++) EXPECT_EQ(s1[q], s2[q]);
+}
+
+// A pair below the gap floor has the R^L of a pair at the floor's separation r_h = (a1 + a2)(1 + floor/2):
+// the imposed flow must act on it as at r_h, grad (x_h - x) with the centres moved apart symmetrically
+// (the LAMMPS test test_held_pair_is_not_driven_into_overlap shows what it does to the motion).
+TEST(LubricationModel, HeldPairsSeeTheImposedFlowAtTheFloorSeparation)
+{
+  const double floor = 1e-6, a1 = 1.0, a2 = 1.5;
+  const fcm::LubricationModel model(
+      fcm::FcmResistanceTable::read(std::string(FCM_SOURCE_DIR) +
+                                    "/potentials/fcm_resistance_equal.table"),
+      floor);
+  const double grad[9] = {1.0, 0.3, 0.0, 0.0, -0.5, 0.2, 0.1, 0.0, -0.5};
+  const double r[3] = {2.0, 1.2, -0.8};    // |r| = 2.4658, eps = -0.027 for a1 + a2 = 2.5
+  const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double r_h = (a1 + a2) * (1.0 + 0.5 * floor);
+  const std::array<double, 6> shift = model.held_flow_shift(a1, a2, r, grad);
+  for (int i = 0; i < 3; i++) {
+    double expect = 0.0;    // grad . (x2_h - x2) = grad . ((r_h - |r|) / 2 r / |r|)
+    for (int j = 0; j < 3; j++) expect += grad[3 * i + j] * 0.5 * (r_h - dist) * r[j] / dist;
+    EXPECT_NEAR(shift[3 + i], expect, 1e-15);
+    EXPECT_NEAR(shift[i], -expect, 1e-15);
+  }
+  const double far[3] = {2.1, 1.3, 0.9};    // |r| = 2.6287, eps = 0.10: above the floor
+  for (double v : model.held_flow_shift(a1, a2, far, grad)) EXPECT_EQ(v, 0.0);
 }

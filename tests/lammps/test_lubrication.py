@@ -91,6 +91,25 @@ class StiffCases(unittest.TestCase):
         self.assertTrue(all(math.isfinite(a[k]) for k in ("vx", "vy", "vz")))
         self.assertLess(abs(a["vx"]), 1e-3)    # held at the gap floor: barely moving
 
+    def test_held_pair_is_not_driven_into_overlap(self):
+        # An overlapping pair (eps = -0.01, below the gap floor 1e-6) in pure strain along its axis, with the
+        # exponential contact force. Its R^L is that of a pair at the floor, under which a near-contact pair
+        # moves rigidly; with the imposed flow taken at the real centres it was driven deeper into overlap at
+        # d eps/dt = E_dd (eps - floor) (eps -0.01 -> -0.0265 at t = 1 in extension, doc/stability.md,
+        # failure 3). Applied at the held separation, the flow leaves the pair to its contact force, which
+        # pushes it apart slowly in extension and in compression alike.
+        fref = 6.0 * math.pi / 100.0
+        for rate in (1.0, -1.0):
+            atoms = [(-1.0 + 0.005, 0, 0, 1.0), (1.0 - 0.005, 0, 0, 1.0)]
+            script = scene(atoms, half=6.0, grid=24, pair=f"pair_style fcm/lub 2.8 contact exp {fref!r} 100",
+                           fix_extra=f"flow {rate} 0 0 0 {-rate / 2} 0 0 0 {-rate / 2}")
+            script = script.replace("run 0\n", "timestep 0.01\nrun 100\n")
+            a, b = read_dump(run_lmp(script).path("out.dump"))
+            eps = b["x"] - a["x"] - 2.0
+            print(f"held pair, strain rate {rate:+g} along the axis: eps -0.01 -> {eps:.6f} at t = 1")
+            self.assertGreater(eps, -0.01)
+            self.assertLess(eps, -0.009)    # slowly: the contact force against the held lubrication
+
     def test_unequal_spheres(self):
         # leading singular term of X^A for lambda = a2/a1: g1 = 2 lambda^2 / (1 + lambda)^3 (Jeffrey & Onishi)
         for ratio in (2, 4):
