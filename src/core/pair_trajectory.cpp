@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,10 +46,17 @@ void SpheresInFlow::velocities(const double *x, const double *force, double *v, 
                            x[3 * j + 2] - x[3 * i + 2]};
       if (lubrication_) {
         const PairMatrix rl = lubrication_->correction(radii_[i], radii_[j], r, mu_);
+        // a pair held at the gap floor sees the imposed flow at the floor's separation
+        const std::array<double, 6> shift =
+            lubrication_->held_flow_shift(radii_[i], radii_[j], r, g_);
         const int at[2] = {i, j};
         for (int a = 0; a < 2; a++)
-          for (int b = 0; b < 2; b++)
+          for (int b = 0; b < 2; b++) {
             k.block<11, 11>(11 * at[a], 11 * at[b]) += rl.block<11, 11>(11 * a, 11 * b);
+            for (int row = 0; row < 6; row++)
+              for (int c = 0; c < 3; c++)
+                f(6 * at[a] + row) += rl(11 * a + row, 11 * b + c) * shift[3 * b + c];
+          }
       }
       if (contact_) {
         const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
