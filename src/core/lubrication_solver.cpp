@@ -90,18 +90,8 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &pb,
       if (pb.force) f_tot[6 * i + c] = pb.force[3 * i + c];
       if (pb.torque) f_tot[6 * i + 3 + c] = pb.torque[3 * i + c];
     }
-  for (size_t p = 0; p < pairs.size(); p++) {
-    const int particle[2] = {pairs.first[p], pairs.second[p]};
-    const PairMatrix &m = pairs.correction[p];
-    for (int a = 0; a < 2; a++)
-      for (int r = 0; r < 6; r++)
-        for (int b = 0; b < 2; b++)
-          for (int c = 0; c < 5; c++)
-            f_tot[6 * particle[a] + r] += m(11 * a + r, 11 * b + 6 + c) * pb.imposed_strain[c];
-  }
-
-  // pairs held at the gap floor see the imposed flow at the held separation: gamma' = gamma - shift in
-  // their corrections, so F_tot gains L_gg shift here and S loses L_eg shift in eq. 68 below
+  // and pairs held at the gap floor see the imposed flow at the held separation: gamma' = gamma - shift
+  // in their corrections, so F_tot gains L_gg shift here and S loses L_eg shift in eq. 68 below
   auto held = [&](size_t p) {
     return p < pairs.flow_shift.size() &&
         std::any_of(pairs.flow_shift[p].begin(), pairs.flow_shift[p].end(), [](double v) {
@@ -109,15 +99,19 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &pb,
            });
   };
   for (size_t p = 0; p < pairs.size(); p++) {
-    if (!held(p)) continue;
     const int particle[2] = {pairs.first[p], pairs.second[p]};
     const PairMatrix &m = pairs.correction[p];
+    const bool shifted = held(p);
     for (int a = 0; a < 2; a++)
       for (int r = 0; r < 6; r++)
-        for (int b = 0; b < 2; b++)
-          for (int c = 0; c < 3; c++)
-            f_tot[6 * particle[a] + r] +=
-                m(11 * a + r, 11 * b + c) * pairs.flow_shift[p][3 * b + c];
+        for (int b = 0; b < 2; b++) {
+          for (int c = 0; c < 5; c++)
+            f_tot[6 * particle[a] + r] += m(11 * a + r, 11 * b + 6 + c) * pb.imposed_strain[c];
+          if (shifted)
+            for (int c = 0; c < 3; c++)
+              f_tot[6 * particle[a] + r] +=
+                  m(11 * a + r, 11 * b + c) * pairs.flow_shift[p][3 * b + c];
+        }
   }
 
   // warm start: psi_0 = previous gamma on the paired particles, F_0 = R psi_0, S_0 = previous S_tot
