@@ -180,7 +180,7 @@ FcmPairFunctions FcmResistanceTable::pair_functions(double lambda) const
       const std::string name = name_of(f, b);
       const int k = 11 * b + f;
       if (contains(name, lambda)) {
-        out.coefficients_[k] = function(name, lambda).c;
+        out.functions_[k] = function(name, lambda);
         out.factor_[k] = kFunctions[f].factor;
         continue;
       }
@@ -197,7 +197,7 @@ FcmPairFunctions FcmResistanceTable::pair_functions(double lambda) const
       }
       const char letter = kFunctions[f].letter;
       const double parity = (letter == 'B' || letter == 'G') ? -1.0 : 1.0;
-      out.coefficients_[k] = function(mirror, 1.0 / lambda).c;
+      out.functions_[k] = function(mirror, 1.0 / lambda);
       out.factor_[k] = parity * kFunctions[f].factor;
     }
   return out;
@@ -209,9 +209,7 @@ PairResistance FcmPairFunctions::evaluate(double eps) const
   for (int b = 0; b < 4; b++)
     for (int f = 0; f < 11; f++) {
       const int k = 11 * b + f;
-      const std::array<double, 5> &c = coefficients_[k];
-      out.*kPairBlocks[b].*kFunctions[f].field =
-          factor_[k] * (c[0] + eps * (c[1] + eps * (c[2] + eps * (c[3] + eps * c[4]))));
+      out.*kPairBlocks[b].*kFunctions[f].field = factor_[k] * functions_[k](eps);
     }
   return out;
 }

@@ -61,7 +61,7 @@ class FcmPairFunctions {
 
  private:
   friend class FcmResistanceTable;
-  std::array<std::array<double, 5>, 44> coefficients_{};    // block-major, ResistanceScalars order
+  std::array<ResistancePolynomial, 44> functions_{};    // block-major, ResistanceScalars order
   std::array<double, 44> factor_{};    // table -> Kim & Karrila, times the parity rule's sign
 };
 

@@ -46,7 +46,8 @@ constexpr double AB[4][4] = {{1.0, 0.0, 0.0, 0.0},
                              {1.5, -0.5, 0.0, 0.0},
                              {23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0, 0.0},
                              {55.0 / 24.0, -59.0 / 24.0, 37.0 / 24.0, -9.0 / 24.0}};
-// gathered per particle: tag, x, radius, f, torque, FCM dipole (warm start), V - V_inf, Omega - Omega_inf
+// gathered per particle: tag, x, radius, f, torque, FCM dipole (warm start), V - V_inf, Omega - Omega_inf,
+// and the previous solve's warm start (NWARM: dipole, V - V_inf, Omega - Omega_inf)
 constexpr int NPACK = 33;
 
 // every rank's doubles, concatenated in rank order on every rank; offset: where this rank's begin
