@@ -353,12 +353,15 @@ void FixFCM::final_integrate()
     if (atom->mask[i] & groupbit) domain->x2lamda(atom->x[i], &lamda[3 * i]);
 }
 
-// after fix deform has changed the box: the imposed flow's affine motion of this step
+// after fix deform has changed the box: the imposed flow's affine motion of this step. The ghost
+// copies follow at once, so that what runs at output (compute pair/local, rdf, ...) sees the owners'
+// positions and not those from before the move (they would differ with the rank count).
 void FixFCM::end_of_step()
 {
   if (!domain->deform_vremap) return;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], atom->x[i]);
+  comm->forward_comm();
 }
 
 void FixFCM::push_history(bool overwrite_newest)

@@ -4,8 +4,10 @@ eps_min = min over the pairs within the pair cutoff of (r - a_i - a_j)/a_mean, r
 the cutoff gap (cutoff - 2) when no pair is within the cutoff. Checked for two spheres at known gaps, with
 a third farther pair, equal and unequal radii, an overlap, a pair across the periodic boundary and across
 the ranks' sub-domains, newton on and off, 1 and 2 ranks; the indices 1 and 2 (overlaps, regularised pairs)
-keep their meaning."""
+keep their meaning. In a sheared box, what runs at output (compute pair/local) sees the positions of the
+end of the step for the ghost copies too, against the minimum-image gaps of the dumped positions."""
 
+import itertools
 import math
 import unittest
 
@@ -108,6 +110,64 @@ class MinimumGap(unittest.TestCase):
         # a monitor only: no force, the gap and the overlap count still reported
         self.check([(4.0, 6.0, 6.0, 1.0), (5.9, 6.0, 6.0, 1.0)], expect_overlaps=1,
                    style="contact none lubrication no")
+
+
+SHEAR_BOX = 8.0
+
+
+def sheared_script(steps):
+    """Two spheres whose closest image is across the periodic boundary in y, sheared by fix deform: the
+    image moves in x relative to its partner at gammadot * 2.1 a."""
+    return f"""units lj
+atom_style sphere
+boundary p p p
+atom_modify map array
+region box prism 0 {SHEAR_BOX} 0 {SHEAR_BOX} 0 {SHEAR_BOX} 0 0 0
+create_box 1 box
+create_atoms 1 single 4.0 0.4 4.0
+create_atoms 1 single 4.0 {SHEAR_BOX - 1.7} 4.0
+create_atoms 1 single 1.5 4.0 1.5
+set atom * diameter 2.0
+pair_style fcm/lub {CUTOFF} contact none lubrication no
+pair_coeff * *
+fix shear all deform 1 xy erate 1.0 remap v flip yes
+fix hydro all fcm mu 1.0 grid 24 24 24 tol 1e-8
+timestep 0.01
+compute pl all pair/local dist
+compute rmin all reduce min c_pl inputs local
+dump d all custom {steps} pos.dump id x y z
+dump_modify d format float %.17g sort id
+thermo_style custom step xlo xhi ylo yhi zlo zhi xy xz yz c_rmin
+thermo_modify norm no format float %.17g
+thermo {steps}
+run {steps}
+"""
+
+
+def smallest_distance_triclinic(atoms, row):
+    """Smallest centre distance over all pairs and the 27 nearest images of a triclinic box."""
+    h = [[row["Xhi"] - row["Xlo"], row["Xy"], row["Xz"]], [0.0, row["Yhi"] - row["Ylo"], row["Yz"]],
+         [0.0, 0.0, row["Zhi"] - row["Zlo"]]]
+    best = math.inf
+    for i in range(len(atoms)):
+        for j in range(i + 1, len(atoms)):
+            d = [atoms[i][k] - atoms[j][k] for k in "xyz"]
+            for n in itertools.product((-1, 0, 1), repeat=3):
+                e = [d[r] + sum(h[r][c] * n[c] for c in range(3)) for r in range(3)]
+                best = min(best, math.sqrt(sum(c * c for c in e)))
+    return best
+
+
+class OutputAfterShearStep(unittest.TestCase):
+    def test_pair_local_sees_the_moved_ghosts(self):
+        # 30 steps of 0.01: the image has moved 0.63 in x; one step's move (0.021) would change the
+        # distance by about 6e-3 if the ghost copies lagged
+        for nprocs in (1, 2):
+            run = run_lmp(sheared_script(30), nprocs=nprocs)
+            row = run.thermo()[-1]
+            expected = smallest_distance_triclinic(read_dump(run.path("pos.dump")), row)
+            self.assertAlmostEqual(row["c_rmin"], expected, delta=1e-12, msg=f"np {nprocs}")
+            self.assertLess(expected, 2.3, msg="the across-boundary pair is the closest")
 
 
 if __name__ == "__main__":
