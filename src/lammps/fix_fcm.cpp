@@ -81,7 +81,8 @@ void rotation_rate(const double g[3][3], double w[3])
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::FcmOptions), mu_user(0.0), order(AB4), stresslet_flag(1),
     extrapolate_flag(1), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
-    history_dt(0.0), restored(false), setup_logged(false), lub_pair(nullptr)
+    history_dt(0.0), restored(false), setup_logged(false), deform_fix(nullptr),
+    advance_deferred(false), lub_pair(nullptr)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -217,7 +218,7 @@ FixFCM::~FixFCM()
 
 int FixFCM::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | PRE_EXCHANGE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -239,13 +240,14 @@ void FixFCM::init()
     if (flow_flag)
       error->all(FLERR,
                  "Fix fcm: the flow keyword and fix deform both impose a flow; use one of them");
-    // fix fcm's end_of_step moves the particles with the box that fix deform's end_of_step has just set
-    bool deform_first = false;
+    // fix fcm's pre_exchange completes a box flip of fix deform's, and its end_of_step follows the box
+    // that fix deform's end_of_step has just set: both must come after fix deform's
+    deform_fix = nullptr;
     for (const auto &f : modify->get_fix_list()) {
       if (f == this) break;
-      if (utils::strmatch(f->style, "^deform")) deform_first = true;
+      if (utils::strmatch(f->style, "^deform")) deform_fix = f;
     }
-    if (!deform_first)
+    if (!deform_fix)
       error->all(FLERR,
                  "Fix fcm must be defined after fix deform: move the fix fcm command below it");
   }
@@ -315,36 +317,113 @@ void FixFCM::reset_dt()
 }
 
 /* ----------------------------------------------------------------------
-   x(n+1) = x(n) + dt sum_k beta_k w(n-k), w the stored velocities (below).
+   x(n+1) = x(n) + dt sum_k beta_k w(n-k), w the stored velocities (push_history).
 
-   In a box deformed by fix deform, which changes the box only at the end of a step, the stored w are
-   the disturbance velocities v - u_inf and the imposed flow moves the particles with the box: at the
-   end of the step (after fix deform) each keeps its fractional coordinates in the new box, as remap x
-   would. Positions, box and images are then consistent whenever forces and the mobility are evaluated;
-   moving x by the full v instead would put particles at time n+1 into the box of time n, so that pairs
-   across the Lees-Edwards boundary would be displaced by gammadot L dt. Without fix deform, w = v.
+   In a box deformed by fix deform (remap v) the particles move in fractional coordinates, lamda = H^-1
+   (x - lo), where the imposed flow is the box's own motion: d lamda/dt = H^-1 (v - u_inf), and w is that
+   rate. Adams-Bashforth advances lamda, the box is advanced to the end of the step (H + dt Hdot, as fix
+   deform will set it) and x = lo + H lamda. Positions, box and images are then those of time n+1
+   whenever forces and the mobility are evaluated (fix deform itself changes the box only at the end
+   of the step: moving x by v into the box of time n would displace pairs across the Lees-Edwards
+   boundary by gammadot L dt, and moving them with the box after the solve evaluates every step's
+   mobility in the configuration of a strain gammadot dt before, a first-order error). On a step where
+   fix deform flips the box (its pre_exchange, same time, the other cell of the lattice) the box
+   advance waits for the flip (pre_exchange below).
 ------------------------------------------------------------------------- */
 
 void FixFCM::initial_integrate(int /*vflag*/)
 {
   const int used = std::min(nhistory, order);
-  if (used == 0) return;
-  const double *beta = AB[used - 1];
+  const double *beta = used > 0 ? AB[used - 1] : nullptr;
   const double dt = update->dt;
   double **x = atom->x;
   const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || std::isnan(state[i][COL_HISTORY])) continue;    // not yet solved
+  const int nlocal = atom->nlocal;
+  auto advance = [&](double *y, const double *h) {    // y += dt sum_k beta_k w(n-k)
     for (int c = 0; c < 3; c++) {
       double w = 0.0;
-      for (int k = 0; k < used; k++) w += beta[k] * state[i][COL_HISTORY + 3 * k + c];
-      x[i][c] += dt * w;
+      for (int k = 0; k < used; k++) w += beta[k] * h[3 * k + c];
+      y[c] += dt * w;
     }
+  };
+  if (!domain->deform_vremap) {
+    if (used == 0) return;
+    for (int i = 0; i < nlocal; i++)
+      if ((mask[i] & groupbit) && !std::isnan(state[i][COL_HISTORY]))    // NaN: not yet solved
+        advance(x[i], state[i] + COL_HISTORY);
+    return;
   }
+  lamda.resize(3 * size_t(nlocal));
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    domain->x2lamda(x[i], &lamda[3 * i]);
+    if (used > 0 && !std::isnan(state[i][COL_HISTORY]))
+      advance(&lamda[3 * i], state[i] + COL_HISTORY);
+  }
+  advance_deferred = deform_fix->force_reneighbor && deform_fix->next_reneighbor == update->ntimestep;
+  if (advance_deferred)
+    std::copy(domain->h, domain->h + 6, h_before_flip);
+  else
+    advance_box();
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], x[i]);
+}
+
+// the box at the end of this step: lo + dt dlo/dt, H + dt Hdot (exact for fix deform's linear styles;
+// for the others fix deform's end_of_step sets the exact box and end_of_step below follows it)
+void FixFCM::advance_box()
+{
+  const double dt = update->dt;
+  for (int d = 0; d < 3; d++) {
+    const double length = domain->boxhi[d] - domain->boxlo[d] + dt * domain->h_rate[d];
+    domain->boxlo[d] += dt * domain->h_ratelo[d];
+    domain->boxhi[d] = domain->boxlo[d] + length;
+  }
+  domain->yz += dt * domain->h_rate[3];
+  domain->xz += dt * domain->h_rate[4];
+  domain->xy += dt * domain->h_rate[5];
+  domain->set_global_box();
+  domain->set_local_box();
+}
+
+// After fix deform's flip (its pre_exchange runs first): the same lattice in its other cell, H' = H F.
+// The fractional history becomes H'^-1 H w = F^-1 w, and the box advance of this step is made now.
+void FixFCM::pre_exchange()
+{
+  if (!advance_deferred) return;
+  advance_deferred = false;
+  const double *h = h_before_flip, *hi = domain->h_inv;    // Voigt order xx yy zz yz xz xy
+  const double hm[3][3] = {{h[0], h[5], h[4]}, {0.0, h[1], h[3]}, {0.0, 0.0, h[2]}};
+  const double him[3][3] = {{hi[0], hi[5], hi[4]}, {0.0, hi[1], hi[3]}, {0.0, 0.0, hi[2]}};
+  double f[3][3];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) {
+      f[a][b] = 0.0;
+      for (int c = 0; c < 3; c++) f[a][b] += him[a][c] * hm[c][b];
+      f[a][b] = std::round(f[a][b]);    // an integer matrix; rounding removes the round-off
+    }
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  lamda.resize(3 * size_t(nlocal));
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < NHISTORY; k++) {
+      double *w = state[i] + COL_HISTORY + 3 * k;
+      const double w0[3] = {w[0], w[1], w[2]};
+      for (int a = 0; a < 3; a++) w[a] = f[a][0] * w0[0] + f[a][1] * w0[1] + f[a][2] * w0[2];
+    }
+    domain->x2lamda(x[i], &lamda[3 * i]);
+  }
+  advance_box();
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], x[i]);
 }
 
 void FixFCM::final_integrate()
 {
+  if (advance_deferred)
+    error->all(FLERR, "Fix fcm: fix deform's box flip did not happen on the step it announced");
   solve();
   push_history(false);
   if (!domain->deform_vremap) return;
@@ -353,9 +432,9 @@ void FixFCM::final_integrate()
     if (atom->mask[i] & groupbit) domain->x2lamda(atom->x[i], &lamda[3 * i]);
 }
 
-// after fix deform has changed the box: the imposed flow's affine motion of this step. The ghost
-// copies follow at once, so that what runs at output (compute pair/local, rdf, ...) sees the owners'
-// positions and not those from before the move (they would differ with the rank count).
+// after fix deform has set the box of this step: the particles keep their fractional coordinates (a
+// no-op up to round-off when advance_box predicted that box). The ghost copies follow at once, so that
+// what runs at output (compute pair/local, rdf, ...) sees the owners' positions on any number of ranks.
 void FixFCM::end_of_step()
 {
   if (!domain->deform_vremap) return;
@@ -372,9 +451,16 @@ void FixFCM::push_history(bool overwrite_newest)
     if (!(mask[i] & groupbit)) continue;
     double *h = state[i] + COL_HISTORY;
     if (!overwrite_newest) std::memmove(h + 3, h, 3 * (NHISTORY - 1) * sizeof(double));
-    double u[3] = {0.0, 0.0, 0.0};
-    if (domain->deform_vremap) streaming_velocity(atom->x[i], u);
-    for (int c = 0; c < 3; c++) h[c] = v[i][c] - u[c];
+    if (domain->deform_vremap) {    // H^-1 (v - u_inf): the rate of the fractional coordinates
+      double u[3];
+      streaming_velocity(atom->x[i], u);
+      const double *hi = domain->h_inv;
+      const double d[3] = {v[i][0] - u[0], v[i][1] - u[1], v[i][2] - u[2]};
+      h[0] = hi[0] * d[0] + hi[5] * d[1] + hi[4] * d[2];
+      h[1] = hi[1] * d[1] + hi[3] * d[2];
+      h[2] = hi[2] * d[2];
+    } else
+      for (int c = 0; c < 3; c++) h[c] = v[i][c];
     // levels this atom never had (it is new) repeat its newest velocity: its first steps are Euler's
     for (int q = 3; q < 3 * NHISTORY; q++)
       if (std::isnan(h[q])) h[q] = h[q % 3];
@@ -859,23 +945,33 @@ int FixFCM::unpack_exchange(int nlocal, double *buf)
   return NSTATE;
 }
 
+// The first value is -RESTART_FORMAT; files of the first format began with nhistory >= 0 and held the
+// deforming box's history in x, y, z rather than in fractional coordinates.
 void FixFCM::write_restart(FILE *fp)
 {
-  double list[2 + NVECTOR] = {double(nhistory), history_dt};
-  std::copy(vector, vector + NVECTOR, list + 2);
+  double list[3 + NVECTOR] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
+  std::copy(vector, vector + NVECTOR, list + 3);
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2 + NVECTOR, fp);
+    fwrite(list, sizeof(double), 3 + NVECTOR, fp);
   }
 }
 
 void FixFCM::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
-  nhistory = static_cast<int>(list[0]);
-  history_dt = list[1];
-  std::copy(list + 2, list + 2 + NVECTOR, vector);
+  if (list[0] >= 0.0) {
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix fcm: the restart file was written by an earlier fix fcm; its velocity "
+                            "history is not used and Adams-Bashforth restarts from its first step");
+    nhistory = 0;
+    std::copy(list + 2, list + 2 + NVECTOR, vector);
+    return;
+  }
+  nhistory = static_cast<int>(list[1]);
+  history_dt = list[2];
+  std::copy(list + 3, list + 3 + NVECTOR, vector);
   restored = true;
 }
 

@@ -29,6 +29,7 @@ class FixFCM : public Fix {
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void pre_exchange() override;
   void final_integrate() override;
   void end_of_step() override;
   void post_run() override;
@@ -50,9 +51,10 @@ class FixFCM : public Fix {
 
  protected:
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
-  enum { NVECTOR = 10 };
+  enum { NVECTOR = 10, RESTART_FORMAT = 2 };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), its traceless-basis coefficients
-  // (the PCG's warm start), the velocity history (newest first, in the unwrapped frame), and the warm
+  // (the PCG's warm start), the velocity history (newest first: v, or in a deforming box the disturbance
+  // velocity in fractional coordinates, H^-1 (v - u_inf)), and the warm
   // start of the solve before (S_tot basis, V - V_inf, Omega - Omega_inf; NaN when there was none)
   enum {
     COL_STRESS = 0,
@@ -102,6 +104,9 @@ class FixFCM : public Fix {
   std::vector<double> gwarm_previous, gwarm_gathered;
   std::vector<int> local_index;    // gathered position of each local group atom (-1 otherwise)
   std::vector<double> lamda;       // fractional coordinates at the end of final_integrate
+  class Fix *deform_fix;           // fix deform, when the box deforms
+  bool advance_deferred;           // this step's box advance waits for fix deform's flip
+  double h_before_flip[6];         // the box (Domain::h) before that flip
 
   void solve(bool describe_only = false);    // describe_only: plan and log the solve, do not run it
   void gather();
@@ -114,6 +119,7 @@ class FixFCM : public Fix {
   void log_setup(const fcm::SolvePlan &) const;
   void log_timing() const;
   void push_history(bool overwrite_newest);
+  void advance_box();
 };
 
 }    // namespace LAMMPS_NS

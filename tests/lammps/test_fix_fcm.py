@@ -164,6 +164,36 @@ class Integrators(unittest.TestCase):
             self.assertAlmostEqual(observed, p, delta=0.3, msg=f"{integrator}: {coarse} -> {fine}")
 
 
+class ShearedTimeStep(unittest.TestCase):
+    """Two spheres passing each other in simple shear by fix deform, across a box flip: the separation at
+    strain 1 converges as dt^2 (the Adams-Bashforth start-up's order), as in a fixed box with the flow
+    keyword. Forces and mobility are evaluated with positions and box at the same time; moving the
+    particles with the box only after the solve lags the configuration by a strain gammadot dt, an
+    error of first order (about 3e-3 in the separation at dt 0.02)."""
+
+    def separation(self, dt):
+        script = box(20.0, lo=-10.0, triclinic=True) + spheres([(-1.5, 0.6, 0.0), (1.5, -0.6, 0.3)])
+        script += f"""pair_style fcm/lub 2.8 contact none lubrication no
+pair_coeff * *
+fix shear all deform 1 xy erate 1.0 remap v flip yes
+fix hydro all fcm mu 1.0 grid 48 48 48 tol 1e-10
+timestep {dt}
+run {round(1.0 / dt)}
+""" + DUMP + "run 0\n"
+        a, b = read_dump(run_lmp(script).path("out.dump"))
+        return b["y"] - a["y"], b["z"] - a["z"]
+
+    def test_second_order_across_a_flip(self):
+        r = [self.separation(dt) for dt in (0.04, 0.02, 0.01)]
+        for c in range(2):
+            d1, d2 = r[0][c] - r[1][c], r[1][c] - r[2][c]
+            print(f"sheared pair, component {'yz'[c]}: {r[0][c]:.10f} {r[1][c]:.10f} {r[2][c]:.10f}, "
+                  f"differences ratio {d1 / d2:.2f}")
+            self.assertGreater(d1 / d2, 3.0, msg=f"{r}")
+            self.assertLess(d1 / d2, 5.0, msg=f"{r}")
+            self.assertLess(abs(d2), 5e-5, msg=f"{r}")
+
+
 def random_data(n, l, a, seed):
     """n spheres of radius a at random, at least 0.1 a apart, as a LAMMPS data file."""
     import random
