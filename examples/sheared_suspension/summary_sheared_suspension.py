@@ -2,7 +2,7 @@
 """Summary of a sheared-suspension log (in.sheared_suspension): cost, solver, contacts, flips and stress.
 
 usage: /usr/bin/python3 summary_sheared_suspension.py [log] [--from-strain S]
-       (default log: log.12Dec26.sheared_suspension.g++.1 next to this script; S: the start of the statistics
+       (default log: log.18Dec26.sheared_suspension.g++.1 next to this script; S: the start of the statistics
        window, default the one the log's FCM_RESULT line names)
 
 Prints the seconds per step (LAMMPS's loop time over the steps), the PCG iterations and mobility applies
@@ -20,7 +20,7 @@ from fcm_analysis import thermo_rows  # noqa: E402  (one thermo parser for the p
 
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
-    log = args[0] if args else os.path.join(HERE, "log.12Dec26.sheared_suspension.g++.1")
+    log = args[0] if args else os.path.join(HERE, "log.18Dec26.sheared_suspension.g++.1")
     text = open(log).read()
     rows = thermo_rows(text)
     if not rows:
