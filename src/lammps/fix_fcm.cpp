@@ -360,7 +360,8 @@ void FixFCM::initial_integrate(int /*vflag*/)
     if (used > 0 && !std::isnan(state[i][COL_HISTORY]))
       advance(&lamda[3 * i], state[i] + COL_HISTORY);
   }
-  advance_deferred = deform_fix->force_reneighbor && deform_fix->next_reneighbor == update->ntimestep;
+  advance_deferred =
+      deform_fix->force_reneighbor && deform_fix->next_reneighbor == update->ntimestep;
   if (advance_deferred)
     std::copy(domain->h, domain->h + 6, h_before_flip);
   else
@@ -963,8 +964,9 @@ void FixFCM::restart(char *buf)
   const auto *list = reinterpret_cast<const double *>(buf);
   if (list[0] >= 0.0) {
     if (comm->me == 0)
-      error->warning(FLERR, "Fix fcm: the restart file was written by an earlier fix fcm; its velocity "
-                            "history is not used and Adams-Bashforth restarts from its first step");
+      error->warning(FLERR,
+                     "Fix fcm: the restart file was written by an earlier fix fcm; its velocity "
+                     "history is not used and Adams-Bashforth restarts from its first step");
     nhistory = 0;
     std::copy(list + 2, list + 2 + NVECTOR, vector);
     return;
