@@ -15,6 +15,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
 #include "platform.h"
@@ -397,12 +398,9 @@ void FixFCM::pre_exchange()
   const double hm[3][3] = {{h[0], h[5], h[4]}, {0.0, h[1], h[3]}, {0.0, 0.0, h[2]}};
   const double him[3][3] = {{hi[0], hi[5], hi[4]}, {0.0, hi[1], hi[3]}, {0.0, 0.0, hi[2]}};
   double f[3][3];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) {
-      f[a][b] = 0.0;
-      for (int c = 0; c < 3; c++) f[a][b] += him[a][c] * hm[c][b];
-      f[a][b] = std::round(f[a][b]);    // an integer matrix; rounding removes the round-off
-    }
+  MathExtra::times3(him, hm, f);
+  for (auto &row : f)
+    for (double &e : row) e = std::round(e);    // an integer matrix; rounding removes the round-off
   double **x = atom->x;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;

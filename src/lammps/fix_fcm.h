@@ -103,7 +103,7 @@ class FixFCM : public Fix {
   // solve's as gathered (before extrapolate_warm_start), which becomes the next solve's previous one
   std::vector<double> gwarm_previous, gwarm_gathered;
   std::vector<int> local_index;    // gathered position of each local group atom (-1 otherwise)
-  std::vector<double> lamda;       // fractional coordinates at the end of final_integrate
+  std::vector<double> lamda;       // fractional coordinates (final_integrate to end_of_step; scratch)
   class Fix *deform_fix;           // fix deform, when the box deforms
   bool advance_deferred;           // this step's box advance waits for fix deform's flip
   double h_before_flip[6];         // the box (Domain::h) before that flip
