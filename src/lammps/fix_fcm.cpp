@@ -68,6 +68,13 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
   return recv;
 }
 
+// the upper-triangular 3x3 matrix of a box tensor in LAMMPS's Voigt order (xx yy zz yz xz xy)
+void box_matrix(const double *v, double m[3][3])
+{
+  const double r[3][3] = {{v[0], v[5], v[4]}, {0.0, v[1], v[3]}, {0.0, 0.0, v[2]}};
+  std::memcpy(m, r, sizeof(r));
+}
+
 // Omega_inf = (1/2) curl u_inf for u_inf = g x
 void rotation_rate(const double g[3][3], double w[3])
 {
@@ -394,10 +401,9 @@ void FixFCM::pre_exchange()
 {
   if (!advance_deferred) return;
   advance_deferred = false;
-  const double *h = h_before_flip, *hi = domain->h_inv;    // Voigt order xx yy zz yz xz xy
-  const double hm[3][3] = {{h[0], h[5], h[4]}, {0.0, h[1], h[3]}, {0.0, 0.0, h[2]}};
-  const double him[3][3] = {{hi[0], hi[5], hi[4]}, {0.0, hi[1], hi[3]}, {0.0, 0.0, hi[2]}};
-  double f[3][3];
+  double hm[3][3], him[3][3], f[3][3];
+  box_matrix(h_before_flip, hm);
+  box_matrix(domain->h_inv, him);
   MathExtra::times3(him, hm, f);
   for (auto &row : f)
     for (double &e : row) e = std::round(e);    // an integer matrix; rounding removes the round-off
@@ -410,7 +416,7 @@ void FixFCM::pre_exchange()
     for (int k = 0; k < NHISTORY; k++) {
       double *w = state[i] + COL_HISTORY + 3 * k;
       const double w0[3] = {w[0], w[1], w[2]};
-      for (int a = 0; a < 3; a++) w[a] = f[a][0] * w0[0] + f[a][1] * w0[1] + f[a][2] * w0[2];
+      MathExtra::matvec(f, w0, w);
     }
     domain->x2lamda(x[i], &lamda[3 * i]);
   }
@@ -444,6 +450,8 @@ void FixFCM::end_of_step()
 
 void FixFCM::push_history(bool overwrite_newest)
 {
+  double hinv[3][3];
+  box_matrix(domain->h_inv, hinv);
   double **v = atom->v;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -453,11 +461,8 @@ void FixFCM::push_history(bool overwrite_newest)
     if (domain->deform_vremap) {    // H^-1 (v - u_inf): the rate of the fractional coordinates
       double u[3];
       streaming_velocity(atom->x[i], u);
-      const double *hi = domain->h_inv;
       const double d[3] = {v[i][0] - u[0], v[i][1] - u[1], v[i][2] - u[2]};
-      h[0] = hi[0] * d[0] + hi[5] * d[1] + hi[4] * d[2];
-      h[1] = hi[1] * d[1] + hi[3] * d[2];
-      h[2] = hi[2] * d[2];
+      MathExtra::matvec(hinv, d, h);
     } else
       for (int c = 0; c < 3; c++) h[c] = v[i][c];
     // levels this atom never had (it is new) repeat its newest velocity: its first steps are Euler's
@@ -481,12 +486,10 @@ void FixFCM::imposed_gradient(double g[3][3]) const
   }
   for (int a = 0; a < 3; a++) g[a][0] = g[a][1] = g[a][2] = 0.0;
   if (!domain->deform_vremap) return;
-  const double *hr = domain->h_rate, *hi = domain->h_inv;
-  const double hdot[3][3] = {{hr[0], hr[5], hr[4]}, {0.0, hr[1], hr[3]}, {0.0, 0.0, hr[2]}};
-  const double hinv[3][3] = {{hi[0], hi[5], hi[4]}, {0.0, hi[1], hi[3]}, {0.0, 0.0, hi[2]}};
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++)
-      for (int c = 0; c < 3; c++) g[a][b] += hdot[a][c] * hinv[c][b];
+  double hdot[3][3], hinv[3][3];
+  box_matrix(domain->h_rate, hdot);
+  box_matrix(domain->h_inv, hinv);
+  MathExtra::times3(hdot, hinv, g);
 }
 
 void FixFCM::streaming_velocity(const double *x, double *u) const
