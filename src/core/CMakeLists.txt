@@ -6,8 +6,10 @@ add_library(fcmcore STATIC
   fcm_options.cpp
   fcm_pair_mobility.cpp
   fcm_resistance_table.cpp
+  imposed_flow.cpp
   lubrication_model.cpp
   lubrication_solver.cpp
+  preconditioned_cg.cpp
   mobility.cpp
   pair_tensors.cpp
   pair_trajectory.cpp
@@ -16,6 +18,7 @@ add_library(fcmcore STATIC
   resistance_exact.cpp
   spectral_stokes.cpp
   stresslet_solver.cpp
+  suspension_solver.cpp
 )
 target_include_directories(fcmcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fcmcore PUBLIC ${FFTW3_MPI_LIBRARY} PkgConfig::FFTW3 Eigen3::Eigen MPI::MPI_CXX)

@@ -26,6 +26,11 @@ namespace {
 LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floor) :
     fcm_(std::move(fcm_table)), gap_floor_(gap_floor)
 {
+  check_gap_floor(gap_floor);
+}
+
+void LubricationModel::check_gap_floor(double gap_floor)
+{
   if (!(gap_floor > 0.0) || !std::isfinite(gap_floor))
     throw std::invalid_argument("the lubrication gap floor must be positive");
 }

@@ -11,7 +11,7 @@
 #define FCM_LUBRICATION_MODEL_H
 
 #include "fcm_resistance_table.h"
-#include "lubrication_solver.h"
+#include "pair_tensors.h"
 #include "resistance_exact.h"
 
 #include <array>
@@ -24,8 +24,9 @@ class LubricationModel {
  public:
   static constexpr double FIT_RANGE = 0.8;    // eps range of the FCM resistance fits
 
-  // Throws std::invalid_argument unless gap_floor > 0.
+  // Throws std::invalid_argument unless gap_floor > 0 (check_gap_floor).
   LubricationModel(FcmResistanceTable fcm_table, double gap_floor);
+  static void check_gap_floor(double gap_floor);
 
   // R^L for radii a1, a2 and separation r (vector from sphere 1 to sphere 2), viscosity mu; zero beyond
   // the fit range. Throws std::out_of_range when the table has no functions for a2/a1.

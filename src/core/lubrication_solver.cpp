@@ -1,5 +1,7 @@
 #include "lubrication_solver.h"
 
+#include "preconditioned_cg.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -11,205 +13,248 @@ namespace {
   // generalized vectors, 6 per particle (force/velocity, torque/angular velocity) or 5 (S, E)
   using Vec = std::vector<double>;
 
-  double dot(const Vec &a, const Vec &b)
+  // Adds every rank's share of a sum over pairs to target: accumulate(part) adds this rank's pairs to
+  // part. On one rank the pairs accumulate straight into target.
+  template <class Accumulate>
+  void add_pair_sum(const FcmMobility &mobility, Vec &target, Accumulate &&accumulate)
   {
-    double s = 0.0;
-    for (size_t i = 0; i < a.size(); i++) s += a[i] * b[i];
-    return s;
-  }
-
-  // y = R x, R the velocity-force blocks of the pair corrections (rows/columns 0-5 and 11-16)
-  void apply_resistance(const LubricationPairs &pairs, const Vec &x, Vec &y)
-  {
-    std::fill(y.begin(), y.end(), 0.0);
-    constexpr int motion[12] = {0, 1, 2, 3, 4, 5, 11, 12, 13, 14, 15, 16};
-    for (size_t p = 0; p < pairs.size(); p++) {
-      const int particle[2] = {pairs.first[p], pairs.second[p]};
-      double in[12];
-      for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
-      const PairMatrix &m = pairs.correction[p];
-      for (int r = 0; r < 12; r++) {
-        double sum = 0.0;
-        for (int q = 0; q < 12; q++) sum += m(motion[r], motion[q]) * in[q];
-        y[6 * particle[r / 6] + r % 6] += sum;
-      }
+    if (mobility.ranks() == 1) {
+      accumulate(target);
+      return;
     }
+    Vec part(target.size(), 0.0);
+    accumulate(part);
+    MPI_Allreduce(MPI_IN_PLACE, part.data(), static_cast<int>(part.size()), MPI_DOUBLE, MPI_SUM,
+                  mobility.comm());
+    for (size_t k = 0; k < target.size(); k++) target[k] += part[k];
   }
 
-  // split a 6n vector into force and torque arrays for the mobility
-  void split(const Vec &g, Vec &lin, Vec &ang)
+  // offsets of sphere a's (0 or 1) velocity-force entries within a pair block (pair_tensors.h)
+  constexpr int motion_index(int a, int r) { return pair_index_force(a) + r; }
+
+  bool held(const LubricationPairs &pairs, size_t p)
   {
-    const size_t n = g.size() / 6;
-    for (size_t i = 0; i < n; i++)
-      for (int c = 0; c < 3; c++) lin[3 * i + c] = g[6 * i + c], ang[3 * i + c] = g[6 * i + 3 + c];
-  }
-
-  void join(const Vec &lin, const Vec &ang, Vec &g)
-  {
-    const size_t n = g.size() / 6;
-    for (size_t i = 0; i < n; i++)
-      for (int c = 0; c < 3; c++) g[6 * i + c] = lin[3 * i + c], g[6 * i + 3 + c] = ang[3 * i + c];
-  }
-
-}    // namespace
-
-SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &pb,
-                             const LubricationPairs &pairs, const LubricatedSolution &sol,
-                             bool constrain)
-{
-  const int n = mobility.particles();
-  if (pairs.size() == 0) {
-    const SolveReport rep = solve_mobility(
-        mobility, pb, {sol.fcm_dipole, sol.velocity, sol.angular_velocity}, constrain);
-    std::copy(sol.fcm_dipole, sol.fcm_dipole + 5 * n, sol.stresslet);
-    return rep;
-  }
-  const double mu = mobility.options().viscosity;
-  SolveReport rep;
-  rep.strain_scale = strain_rate_scale(pb, n, mu);
-  if (rep.strain_scale == 0.0) {
-    std::fill(sol.stresslet, sol.stresslet + 5 * n, 0.0);
-    std::fill(sol.fcm_dipole, sol.fcm_dipole + 5 * n, 0.0);
-    std::fill(sol.velocity, sol.velocity + 3 * n, 0.0);
-    std::fill(sol.angular_velocity, sol.angular_velocity + 3 * n, 0.0);
-    return rep;
-  }
-
-  // particles with neighbours carry the F_lub unknowns
-  std::vector<char> paired(n, 0);
-  for (size_t p = 0; p < pairs.size(); p++) paired[pairs.first[p]] = paired[pairs.second[p]] = 1;
-  auto restrict_to_pairs = [&](Vec &g) {
-    for (int i = 0; i < n; i++)
-      if (!paired[i]) std::fill(g.begin() + 6 * i, g.begin() + 6 * i + 6, 0.0);
-  };
-
-  // F_tot = F - L_ge e with e = -E_inf (eq. 41)
-  Vec f_tot(6 * size_t(n), 0.0);
-  for (int i = 0; i < n; i++)
-    for (int c = 0; c < 3; c++) {
-      if (pb.force) f_tot[6 * i + c] = pb.force[3 * i + c];
-      if (pb.torque) f_tot[6 * i + 3 + c] = pb.torque[3 * i + c];
-    }
-  // and pairs held at the gap floor see the imposed flow at the held separation: gamma' = gamma - shift
-  // in their corrections, so F_tot gains L_gg shift here and S loses L_eg shift in eq. 68 below
-  auto held = [&](size_t p) {
     return p < pairs.flow_shift.size() &&
         std::any_of(pairs.flow_shift[p].begin(), pairs.flow_shift[p].end(), [](double v) {
              return v != 0.0;
            });
-  };
-  for (size_t p = 0; p < pairs.size(); p++) {
-    const int particle[2] = {pairs.first[p], pairs.second[p]};
-    const PairMatrix &m = pairs.correction[p];
-    const bool shifted = held(p);
-    for (int a = 0; a < 2; a++)
-      for (int r = 0; r < 6; r++)
-        for (int b = 0; b < 2; b++) {
-          for (int c = 0; c < 5; c++)
-            f_tot[6 * particle[a] + r] += m(11 * a + r, 11 * b + 6 + c) * pb.imposed_strain[c];
-          if (shifted)
-            for (int c = 0; c < 3; c++)
-              f_tot[6 * particle[a] + r] +=
-                  m(11 * a + r, 11 * b + c) * pairs.flow_shift[p][3 * b + c];
-        }
   }
 
+  // y = R x, R the velocity-force blocks of the pair corrections, summed over the ranks' shares
+  void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs, const Vec &x,
+                        Vec &y)
+  {
+    std::fill(y.begin(), y.end(), 0.0);
+    add_pair_sum(mobility, y, [&](Vec &sum) {
+      for (size_t p = 0; p < pairs.size(); p++) {
+        const int particle[2] = {pairs.first[p], pairs.second[p]};
+        double in[12];
+        for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
+        const PairMatrix &m = pairs.correction[p];
+        for (int r = 0; r < 12; r++) {
+          double row = 0.0;
+          for (int q = 0; q < 12; q++) row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
+          sum[6 * particle[r / 6] + r % 6] += row;
+        }
+      }
+    });
+  }
+
+  /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
+     particles (S_tot): A x = (R^-1 F_lub + M_Fg F_lub - M_Sg S_tot, M_FE F_lub - M_SE S_tot), one
+     mobility apply with (F_lub, -S_tot) and R^-1 F_lub from the recursion of eq. 58-59, preconditioned
+     by P^-1 = diag(R, kappa) (eq. 47). The velocities accrue from the applies: eq. 61 (gamma_all) for
+     the particles without neighbours, eq. 60 (gamma_paired = R^-1 F_lub) for those with. */
+  class LubricatedSystem : public CgSystem {
+   public:
+    LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,
+                     const LubricationPairs &pairs, const std::vector<char> &paired,
+                     bool constrain) :
+        mobility_(mobility), problem_(problem), pairs_(pairs), paired_(paired),
+        constrain_(constrain), n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)),
+        ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
+        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0),
+        neg_s_(5 * size_t(n_)), flow_(6 * size_t(n_)), product_(6 * size_t(n_))
+    {
+      const double mu = mobility.options().viscosity;
+      for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
+    }
+    int applies = 0;
+    double strain_scale = 0.0;
+    Vec gamma_all, gamma_paired;    // eq. 61 and eq. 60, accumulated
+
+    // one mobility apply: generalized force g (6n) and dipoles s (5n, or null) -> gamma (6n), E (5n)
+    void mobility_apply(const double *g, const double *s, Vec &gamma, double *e)
+    {
+      for (int i = 0; i < n_; i++)
+        for (int c = 0; c < 3; c++) lin_[3 * i + c] = g[6 * i + c], ang_[3 * i + c] = g[6 * i + 3 + c];
+      mobility_.apply({lin_.data(), ang_.data(), constrain_ ? s : nullptr},
+                      {out_v_.data(), out_w_.data(), constrain_ ? e : nullptr});
+      for (int i = 0; i < n_; i++)
+        for (int c = 0; c < 3; c++) gamma[6 * i + c] = out_v_[3 * i + c], gamma[6 * i + 3 + c] = out_w_[3 * i + c];
+      applies++;
+    }
+    void restrict_to_pairs(double *g) const
+    {
+      for (int i = 0; i < n_; i++)
+        if (!paired_[i]) std::fill(g + 6 * i, g + 6 * i + 6, 0.0);
+    }
+
+    void apply(const Vec &p, Vec &ap) override
+    {
+      const size_t nf = 6 * size_t(n_);
+      for (size_t k = 0; k < neg_s_.size(); k++) neg_s_[k] = -p[nf + k];
+      mobility_apply(p.data(), neg_s_.data(), gamma_, ap.data() + nf);
+      for (size_t k = 0; k < nf; k++) ap[k] = resistance_inverse_[k] + gamma_[k];
+      restrict_to_pairs(ap.data());
+      if (!constrain_) std::fill(ap.begin() + nf, ap.end(), 0.0);
+    }
+    void precondition(const Vec &r, Vec &z) override    // eq. 49, 54: (R r_f, kappa r_s)
+    {
+      const size_t nf = 6 * size_t(n_);
+      std::copy(r.begin(), r.begin() + nf, flow_.begin());
+      apply_resistance(mobility_, pairs_, flow_, product_);
+      std::copy(product_.begin(), product_.end(), z.begin());
+      for (int i = 0; i < n_; i++)
+        for (int c = 0; c < 5; c++) z[nf + 5 * i + c] = kappa_[i] * r[nf + 5 * i + c];
+    }
+    // eq. 77: velocity residuals over a_n, rotation and strain-rate residuals as they are
+    double residual_norm(const Vec &r) const override
+    {
+      const size_t nf = 6 * size_t(n_);
+      double sum = 0.0;
+      for (int i = 0; i < n_; i++) {
+        const double a = problem_.radius[i];
+        for (int c = 0; c < 3; c++)
+          sum += std::pow(r[6 * i + c] / a, 2) + std::pow(r[6 * i + 3 + c], 2);
+        for (int c = 0; c < 5; c++) sum += r[nf + 5 * i + c] * r[nf + 5 * i + c];
+      }
+      return std::sqrt(sum / n_) / strain_scale;
+    }
+    double dot(const Vec &a, const Vec &b) const override    // the F and S parts summed apart
+    {
+      const size_t nf = 6 * size_t(n_);
+      double f = 0.0, s = 0.0;
+      for (size_t k = 0; k < nf; k++) f += a[k] * b[k];
+      for (size_t k = nf; k < a.size(); k++) s += a[k] * b[k];
+      return f + s;
+    }
+    void stepped(double alpha) override
+    {
+      for (size_t k = 0; k < gamma_.size(); k++) {
+        gamma_all[k] -= alpha * gamma_[k];                      // eq. 61
+        gamma_paired[k] += alpha * resistance_inverse_[k];    // eq. 60: R^-1 F_lub
+      }
+    }
+    void redirected(const Vec &r, double beta) override    // eq. 58-59: R^-1 p_f = r_f + beta R^-1 p_f
+    {
+      for (size_t k = 0; k < resistance_inverse_.size(); k++)
+        resistance_inverse_[k] = r[k] + beta * resistance_inverse_[k];
+    }
+
+   private:
+    FcmMobility &mobility_;
+    const MobilityProblem &problem_;
+    const LubricationPairs &pairs_;
+    const std::vector<char> &paired_;
+    bool constrain_;
+    int n_;
+    Vec kappa_, lin_, ang_, out_v_, out_w_, gamma_, resistance_inverse_, neg_s_, flow_, product_;
+  };
+
+}    // namespace
+
+SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
+                             const LubricationPairs &pairs, const LubricatedSolution &sol,
+                             bool constrain)
+{
+  const int n = mobility.particles();
+  // particles with neighbours (on any rank) carry the F_lub unknowns
+  std::vector<char> paired(n, 0);
+  for (size_t p = 0; p < pairs.size(); p++) paired[pairs.first[p]] = paired[pairs.second[p]] = 1;
+  if (mobility.ranks() > 1)
+    MPI_Allreduce(MPI_IN_PLACE, paired.data(), n, MPI_CHAR, MPI_MAX, mobility.comm());
+  const double mu = mobility.options().viscosity;
+  const double strain_scale = strain_rate_scale(problem, n, mu);
+  if (strain_scale == 0.0 || std::none_of(paired.begin(), paired.end(), [](char c) {
+        return c != 0;
+      })) {
+    const SolveReport rep = solve_mobility(
+        mobility, problem, {sol.fcm_dipole, sol.velocity, sol.angular_velocity}, constrain);
+    std::copy(sol.fcm_dipole, sol.fcm_dipole + 5 * n, sol.stresslet);
+    return rep;
+  }
+  const size_t nf = 6 * size_t(n), ns = 5 * size_t(n);
+
+  // F_tot = F - L_ge e with e = -E_inf (eq. 41); pairs held at the gap floor see the imposed flow at
+  // the held separation: gamma' = gamma - shift in their corrections, so F_tot gains L_gg shift here
+  // and S loses L_eg shift in eq. 68 below
+  Vec f_tot(nf, 0.0);
+  for (int i = 0; i < n; i++)
+    for (int c = 0; c < 3; c++) {
+      if (problem.force) f_tot[6 * i + c] = problem.force[3 * i + c];
+      if (problem.torque) f_tot[6 * i + 3 + c] = problem.torque[3 * i + c];
+    }
+  add_pair_sum(mobility, f_tot, [&](Vec &sum) {
+    for (size_t p = 0; p < pairs.size(); p++) {
+      const int particle[2] = {pairs.first[p], pairs.second[p]};
+      const PairMatrix &m = pairs.correction[p];
+      const bool shifted = held(pairs, p);
+      for (int a = 0; a < 2; a++)
+        for (int r = 0; r < 6; r++)
+          for (int b = 0; b < 2; b++) {
+            for (int c = 0; c < 5; c++)
+              sum[6 * particle[a] + r] +=
+                  m(motion_index(a, r), pair_index_stresslet(b) + c) * problem.imposed_strain[c];
+            if (shifted)
+              for (int c = 0; c < 3; c++)
+                sum[6 * particle[a] + r] +=
+                    m(motion_index(a, r), pair_index_force(b) + c) * pairs.flow_shift[p][3 * b + c];
+          }
+    }
+  });
+
+  LubricatedSystem system(mobility, problem, pairs, paired, constrain);
+  system.strain_scale = strain_scale;
+
   // warm start: psi_0 = previous gamma on the paired particles, F_0 = R psi_0, S_0 = previous S_tot
-  Vec psi0(6 * size_t(n)), f0(6 * size_t(n));
+  Vec psi0(nf), x(nf + ns);
   for (int i = 0; i < n; i++)
     for (int c = 0; c < 3; c++)
       psi0[6 * i + c] = sol.velocity[3 * i + c],
                    psi0[6 * i + 3 + c] = sol.angular_velocity[3 * i + c];
-  restrict_to_pairs(psi0);
-  apply_resistance(pairs, psi0, f0);
+  system.restrict_to_pairs(psi0.data());
+  Vec f0(nf);
+  apply_resistance(mobility, pairs, psi0, f0);
   if (!constrain) std::fill(sol.fcm_dipole, sol.fcm_dipole + 5 * n, 0.0);
-
-  Vec lin(3 * size_t(n)), ang(3 * size_t(n)), out_v(3 * size_t(n)), out_w(3 * size_t(n));
-  Vec moved(6 * size_t(n)), strain(5 * size_t(n)), dipole(5 * size_t(n));
-  // one apply of the FCM mobility with generalized force g and dipoles s -> gamma' (6n) and E' (5n)
-  auto mobility_apply = [&](const Vec &g, const double *s, Vec &gamma, Vec &e) {
-    split(g, lin, ang);
-    mobility.apply({lin.data(), ang.data(), s},
-                   {out_v.data(), out_w.data(), constrain ? e.data() : nullptr});
-    join(out_v, out_w, gamma);
-    rep.applies++;
-  };
+  std::copy(f0.begin(), f0.end(), x.begin());
+  std::copy(sol.fcm_dipole, sol.fcm_dipole + ns, x.begin() + nf);
 
   // eq. 48: r_f = M_Fg (F_tot - F_0) + M_Sg S_0 - psi_0,  r_s = M_FE (F_tot - F_0) + M_SE S_0 + E_inf
-  Vec g(6 * size_t(n)), gamma_fcm(6 * size_t(n)), rf(6 * size_t(n)), rs(5 * size_t(n), 0.0);
-  for (size_t q = 0; q < g.size(); q++) g[q] = f_tot[q] - f0[q];
-  mobility_apply(g, constrain ? sol.fcm_dipole : nullptr, gamma_fcm, rs);
-  for (size_t q = 0; q < rf.size(); q++) rf[q] = gamma_fcm[q] - psi0[q];
-  restrict_to_pairs(rf);
+  Vec g(nf), gamma_fcm(nf), r(nf + ns, 0.0);
+  for (size_t q = 0; q < nf; q++) g[q] = f_tot[q] - f0[q];
+  system.mobility_apply(g.data(), sol.fcm_dipole, gamma_fcm, r.data() + nf);
+  for (size_t q = 0; q < nf; q++) r[q] = gamma_fcm[q] - psi0[q];
+  system.restrict_to_pairs(r.data());
   if (constrain)
     for (int i = 0; i < n; i++)
-      for (int c = 0; c < 5; c++) rs[5 * i + c] += pb.imposed_strain[c];
+      for (int c = 0; c < 5; c++) r[nf + 5 * i + c] += problem.imposed_strain[c];
 
-  // residual norm of eq. 77 with the scalings of the header
-  auto residual = [&]() {
-    double sum = 0.0;
-    for (int i = 0; i < n; i++) {
-      const double a = pb.radius[i];
-      for (int c = 0; c < 3; c++)
-        sum += std::pow(rf[6 * i + c] / a, 2) + std::pow(rf[6 * i + 3 + c], 2);
-      for (int c = 0; c < 5; c++) sum += rs[5 * i + c] * rs[5 * i + c];
-    }
-    return std::sqrt(sum / n) / rep.strain_scale;
-  };
-  Vec kappa(n);
-  for (int i = 0; i < n; i++) kappa[i] = 20.0 / 3.0 * M_PI * mu * std::pow(pb.radius[i], 3);
-  Vec zf(6 * size_t(n)), zs(5 * size_t(n));
-  auto precondition = [&]() {    // eq. 49, 54: psi = P^-1 r = (R r_f, kappa r_s)
-    apply_resistance(pairs, rf, zf);
-    for (int i = 0; i < n; i++)
-      for (int c = 0; c < 5; c++) zs[5 * i + c] = kappa[i] * rs[5 * i + c];
-  };
-
-  // unknowns: F_lub = F_0 + sum alpha phi_f, S_tot = S_0 + sum alpha phi_s; velocities as they accrue
-  Vec f_lub = f0, gamma_all = gamma_fcm, gamma_paired = psi0;
-  rep.residual = residual();
-  rep.converged = rep.residual <= mobility.options().tolerance;
-  precondition();
-  Vec pf = zf, ps = zs, q = rf;    // q = R^-1 phi_f (eq. 58)
-  double rz = dot(rf, zf) + dot(rs, zs);
-  Vec apf(6 * size_t(n)), aps(5 * size_t(n)), neg_ps(5 * size_t(n)), gamma_it(6 * size_t(n));
-
-  for (int it = 1; !rep.converged && it <= mobility.options().max_iterations; it++) {
-    // A phi = (R^-1 phi_f + M_Fg phi_f - M_Sg phi_s,  M_FE phi_f - M_SE phi_s): one apply with (phi_f, -phi_s)
-    for (size_t k = 0; k < ps.size(); k++) neg_ps[k] = -ps[k];
-    mobility_apply(pf, constrain ? neg_ps.data() : nullptr, gamma_it, aps);
-    for (size_t k = 0; k < apf.size(); k++) apf[k] = q[k] + gamma_it[k];
-    restrict_to_pairs(apf);
-    if (!constrain) std::fill(aps.begin(), aps.end(), 0.0);
-    const double alpha = rz / (dot(pf, apf) + dot(ps, aps));    // eq. 51
-    for (size_t k = 0; k < f_lub.size(); k++) {                 // eq. 52, 53
-      f_lub[k] += alpha * pf[k];
-      rf[k] -= alpha * apf[k];
-      gamma_all[k] -= alpha * gamma_it[k];    // eq. 61, accumulated
-      gamma_paired[k] += alpha * q[k];        // eq. 60: R^-1 F_lub
-    }
-    for (size_t k = 0; k < rs.size(); k++) {
-      sol.fcm_dipole[k] += alpha * ps[k];
-      rs[k] -= alpha * aps[k];
-    }
-    rep.iterations = it;
-    rep.residual = residual();
-    rep.converged = rep.residual <= mobility.options().tolerance;
-    if (rep.converged) break;
-    precondition();    // eq. 54
-    const double rz_next = dot(rf, zf) + dot(rs, zs);
-    const double beta = rz_next / rz;    // eq. 55
-    rz = rz_next;
-    for (size_t k = 0; k < pf.size(); k++) {
-      pf[k] = zf[k] + beta * pf[k];    // eq. 56
-      q[k] = rf[k] + beta * q[k];      // eq. 59
-    }
-    for (size_t k = 0; k < ps.size(); k++) ps[k] = zs[k] + beta * ps[k];
-  }
+  system.gamma_all = gamma_fcm;
+  system.gamma_paired = psi0;
+  const CgReport cg = conjugate_gradients(
+      system, x, r, {mobility.options().tolerance, mobility.options().max_iterations});
+  std::copy(x.begin() + nf, x.end(), sol.fcm_dipole);
+  SolveReport rep;
+  rep.strain_scale = strain_scale;
+  rep.applies = system.applies;
+  rep.iterations = cg.iterations;
+  rep.residual = cg.residual;
+  rep.converged = cg.converged;
 
   // velocities: eq. 60 with neighbours, eq. 61 without
   for (int i = 0; i < n; i++) {
-    const Vec &src = paired[i] ? gamma_paired : gamma_all;
+    const Vec &src = paired[i] ? system.gamma_paired : system.gamma_all;
     for (int c = 0; c < 3; c++) {
       sol.velocity[3 * i + c] = src[6 * i + c];
       sol.angular_velocity[3 * i + c] = src[6 * i + 3 + c];
@@ -217,27 +262,31 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &pb,
   }
 
   // eq. 68: S = S_tot + L_eg gamma + L_ee e, e = -E_inf
-  std::copy(sol.fcm_dipole, sol.fcm_dipole + 5 * n, sol.stresslet);
-  for (size_t p = 0; p < pairs.size(); p++) {
-    const int particle[2] = {pairs.first[p], pairs.second[p]};
-    const PairMatrix &m = pairs.correction[p];
-    for (int a = 0; a < 2; a++)
-      for (int r = 0; r < 5; r++) {
-        double sum = 0.0;
-        for (int b = 0; b < 2; b++) {
-          const int pb_ = particle[b];
-          for (int c = 0; c < 3; c++)
-            sum += m(11 * a + 6 + r, 11 * b + c) * sol.velocity[3 * pb_ + c] +
-                m(11 * a + 6 + r, 11 * b + 3 + c) * sol.angular_velocity[3 * pb_ + c];
-          for (int c = 0; c < 5; c++)
-            sum -= m(11 * a + 6 + r, 11 * b + 6 + c) * pb.imposed_strain[c];
-          if (held(p))
+  Vec stresslet(sol.fcm_dipole, sol.fcm_dipole + ns);
+  add_pair_sum(mobility, stresslet, [&](Vec &sum) {
+    for (size_t p = 0; p < pairs.size(); p++) {
+      const int particle[2] = {pairs.first[p], pairs.second[p]};
+      const PairMatrix &m = pairs.correction[p];
+      for (int a = 0; a < 2; a++)
+        for (int r = 0; r < 5; r++) {
+          const int row = pair_index_stresslet(a) + r;
+          double s = 0.0;
+          for (int b = 0; b < 2; b++) {
+            const int other = particle[b];
             for (int c = 0; c < 3; c++)
-              sum -= m(11 * a + 6 + r, 11 * b + c) * pairs.flow_shift[p][3 * b + c];
+              s += m(row, pair_index_force(b) + c) * sol.velocity[3 * other + c] +
+                  m(row, pair_index_torque(b) + c) * sol.angular_velocity[3 * other + c];
+            for (int c = 0; c < 5; c++)
+              s -= m(row, pair_index_stresslet(b) + c) * problem.imposed_strain[c];
+            if (held(pairs, p))
+              for (int c = 0; c < 3; c++)
+                s -= m(row, pair_index_force(b) + c) * pairs.flow_shift[p][3 * b + c];
+          }
+          sum[5 * particle[a] + r] += s;
         }
-        sol.stresslet[5 * particle[a] + r] += sum;
-      }
-  }
+    }
+  });
+  std::copy(stresslet.begin(), stresslet.end(), sol.stresslet);
   return rep;
 }
 

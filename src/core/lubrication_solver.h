@@ -14,6 +14,10 @@
    mobility apply and one product with R. Velocities: eq. 60 for the particles with neighbours, eq. 61
    for the others, both accumulated from the applies already made (no extra apply).
 
+   Pairs are distributed: each rank holds the R^L blocks of its own share of the pairs (LubricationPairs),
+   forms its part of every product with L, and the parts are summed over the mobility's communicator
+   once per product; the O(n) vectors are replicated as in mobility.h.
+
    Convergence: the root of the mean-square residual of eq. 77, with the velocity residuals scaled by
    1/(a_n E_ref), the angular ones and the strain rates by 1/E_ref, E_ref the scene's strain-rate scale
    (see stresslet_solver.h), at most the tolerance. */
@@ -29,6 +33,7 @@
 
 namespace fcm {
 
+// This rank's share of the near pairs (the shares of all ranks together hold each pair once).
 struct LubricationPairs {
   std::vector<int> first, second;        // particle indices
   std::vector<PairMatrix> correction;    // R^L of each pair
@@ -46,7 +51,8 @@ struct LubricatedSolution {
   double *angular_velocity;    // 3n in/out: Omega - Omega_inf, likewise
 };
 
-// Solves the coupled system; with no pairs it is solve_mobility(). constrain_stresslets false drops
+// Solves the coupled system (collective over the mobility's communicator); with no pair on any rank it
+// is solve_mobility(). constrain_stresslets false drops
 // the S_tot unknowns (S_tot = 0).
 SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
                              const LubricationPairs &pairs, const LubricatedSolution &solution,

@@ -30,17 +30,18 @@ void FcmMobility::set_configuration(const PeriodicBox &box, int n, const double 
   box_ = box;
   n_ = n;
   filter_variance_ = filter_fraction_ = 0.0;
+  // the grid's nearest alias: the shortest wave vector 2 pi H^-T (i nx, j ny, k nz), i, j, k in -1..1
+  double alias_k = HUGE_VAL;
+  const int *g = options_.grid;
+  for (int i = -1; i <= 1; i++)
+    for (int j = -1; j <= 1; j++)
+      for (int k = 0; k <= 1; k++) {
+        if (k == 0 && (j < 0 || (j == 0 && i <= 0))) continue;    // one of each +-pair, not zero
+        const auto kv = box.wave_vector(i * g[0], j * g[1], k * g[2]);
+        alias_k = std::min(alias_k, std::sqrt(kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2]));
+      }
+  grid_spacing_ = 2.0 * M_PI / alias_k;
   if (options_.envelope_split && n > 0) {
-    // the grid's nearest alias: the shortest wave vector 2 pi H^-T (i nx, j ny, k nz), i, j, k in -1..1
-    double alias_k = HUGE_VAL;
-    const int *g = options_.grid;
-    for (int i = -1; i <= 1; i++)
-      for (int j = -1; j <= 1; j++)
-        for (int k = 0; k <= 1; k++) {
-          if (k == 0 && (j < 0 || (j == 0 && i <= 0))) continue;    // one of each +-pair, not zero
-          const auto kv = box.wave_vector(i * g[0], j * g[1], k * g[2]);
-          alias_k = std::min(alias_k, std::sqrt(kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2]));
-        }
     const double sd_min = sigma_dipole(*std::min_element(radius, radius + n));
     filter_variance_ = envelope_filter_variance(sd_min, alias_k, options_.truncation);
     filter_fraction_ = filter_variance_ / (sd_min * sd_min);

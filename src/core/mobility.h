@@ -42,6 +42,8 @@ class FcmMobility {
   void apply(const Moments &in, const Averages &out);
 
   int particles() const { return n_; }
+  MPI_Comm comm() const { return comm_; }
+  int ranks() const { return nranks_; }
   const PeriodicBox &box() const { return box_; }
   const FcmOptions &options() const { return options_; }
   const EnvelopeSpreader &spreader() const { return spreader_; }
@@ -49,6 +51,14 @@ class FcmMobility {
   // fraction of the smallest sphere's sigma_D^2
   double filter_variance() const { return filter_variance_; }
   double filter_fraction() const { return filter_fraction_; }
+  // The spacing that the grid resolves, 2 pi / |k_alias| with k_alias the shortest alias wave vector:
+  // the largest of lx/nx, ly/ny, lz/nz in an orthogonal box, more in a tilted one
+  double grid_spacing() const { return grid_spacing_; }
+  // this rank's memory: its slab of the grid (FFTW's layout) and the reduction buffer
+  size_t memory_bytes() const
+  {
+    return stokes_.memory_bytes() + partial_.capacity() * sizeof(double);
+  }
   PhaseTimes times;
 
  private:
@@ -59,7 +69,7 @@ class FcmMobility {
   EnvelopeSpreader spreader_;
   PeriodicBox box_;
   int n_ = 0;
-  double filter_variance_ = 0.0, filter_fraction_ = 0.0;
+  double filter_variance_ = 0.0, filter_fraction_ = 0.0, grid_spacing_ = 0.0;
   std::vector<double> partial_;    // this rank's share of the integrals before the reduction
 };
 

@@ -37,6 +37,7 @@ class SpectralStokes {
   GridSlab &slab() { return slab_; }
   const GridSlab &slab() const { return slab_; }
   void zero();    // clear the force density before spreading
+  size_t memory_bytes() const { return local_doubles_ * sizeof(double); }    // this rank's grid
 
   // Force density in slab() -> velocity in slab(), for viscosity mu on box, with the envelope filter
   // exp(-k^2 sigma_f^2) of envelope_split.h (filter_variance = sigma_f^2; 0: none).

@@ -1,20 +1,12 @@
 #include "stresslet_solver.h"
 
+#include "preconditioned_cg.h"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 namespace fcm {
-
-namespace {
-  double dot(const std::vector<double> &a, const std::vector<double> &b)
-  {
-    double s = 0.0;
-    for (size_t i = 0; i < a.size(); i++) s += a[i] * b[i];
-    return s;
-  }
-
-}    // namespace
 
 double strain_rate_scale(const MobilityProblem &pb, int n, double mu)
 {
@@ -29,6 +21,55 @@ double strain_rate_scale(const MobilityProblem &pb, int n, double mu)
   }
   return std::sqrt(e2) + (n > 0 ? std::sqrt(f2 / n) + std::sqrt(t2 / n) : 0.0);
 }
+
+namespace {
+
+  // eq. 33: A = -M_SE on the stresslets, P^-1 = the dilute-limit resistance of eq. 34; each apply
+  // also gives the velocities that the direction induces, added by linearity as the step is taken
+  class StressletSystem : public CgSystem {
+   public:
+    StressletSystem(FcmMobility &mobility, const MobilityProblem &problem,
+                    const MobilitySolution &solution, double strain_scale) :
+        mobility_(mobility), solution_(solution), n_(mobility.particles()),
+        norm_(1.0 / (strain_scale * std::sqrt(double(n_)))), kappa_(n_),
+        velocity_(3 * size_t(n_)), angular_velocity_(3 * size_t(n_))
+    {
+      const double mu = mobility.options().viscosity;
+      for (int q = 0; q < n_; q++)
+        kappa_[q] = dilute_strain_resistance(mu, problem.radius[q]);
+    }
+    int applies = 0;
+
+    void apply(const Vec &p, Vec &ap) override
+    {
+      mobility_.apply({nullptr, nullptr, p.data()},
+                      {velocity_.data(), angular_velocity_.data(), ap.data()});
+      applies++;
+      for (double &v : ap) v = -v;
+    }
+    void precondition(const Vec &r, Vec &z) override
+    {
+      for (int q = 0; q < n_; q++)
+        for (int c = 0; c < 5; c++) z[5 * q + c] = kappa_[q] * r[5 * q + c];
+    }
+    double residual_norm(const Vec &r) const override { return std::sqrt(dot(r, r)) * norm_; }
+    void stepped(double alpha) override
+    {
+      for (size_t i = 0; i < velocity_.size(); i++) {
+        solution_.velocity[i] += alpha * velocity_[i];
+        solution_.angular_velocity[i] += alpha * angular_velocity_[i];
+      }
+    }
+
+   private:
+    FcmMobility &mobility_;
+    const MobilitySolution &solution_;
+    int n_;
+    double norm_;
+    Vec kappa_, velocity_, angular_velocity_;
+  };
+
+}    // namespace
 
 SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &pb,
                            const MobilitySolution &sol, bool constrain_stresslets)
@@ -51,56 +92,21 @@ SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &pb,
   }
 
   // r = E_inf + E(F, T, S): the total strain rate, zero at the solution (eq. 33, step 1)
-  std::vector<double> r(5 * size_t(n)), z(5 * size_t(n)), p(5 * size_t(n)), ap(5 * size_t(n));
-  std::vector<double> vp(3 * size_t(n)), wp(3 * size_t(n));
+  std::vector<double> r(5 * size_t(n));
   mobility.apply({pb.force, pb.torque, sol.stresslet},
                  {sol.velocity, sol.angular_velocity, r.data()});
-  rep.applies = 1;
   for (int q = 0; q < n; q++)
     for (int c = 0; c < 5; c++) r[5 * q + c] += pb.imposed_strain[c];
 
-  const double norm = 1.0 / (rep.strain_scale * std::sqrt(double(n)));
-  auto precondition = [&]() {    // eq. 34: z_n = (20/3) pi mu a_n^3 r_n
-    for (int q = 0; q < n; q++) {
-      const double kappa = 20.0 / 3.0 * M_PI * mu * std::pow(pb.radius[q], 3);
-      for (int c = 0; c < 5; c++) z[5 * q + c] = kappa * r[5 * q + c];
-    }
-  };
-
-  rep.residual = std::sqrt(dot(r, r)) * norm;
-  rep.converged = rep.residual <= mobility.options().tolerance;
-  if (rep.converged) return rep;
-  precondition();
-  p = z;
-  double rz = dot(r, z);
-
-  for (int it = 1; it <= mobility.options().max_iterations; it++) {
-    // A p = -M_SE p, with the velocities p induces kept for the linear update of V and Omega
-    mobility.apply({nullptr, nullptr, p.data()}, {vp.data(), wp.data(), ap.data()});
-    rep.applies++;
-    for (double &v : ap) v = -v;
-    const double alpha = rz / dot(p, ap);
-    for (size_t i = 0; i < r.size(); i++) {
-      sol.stresslet[i] += alpha * p[i];
-      r[i] -= alpha * ap[i];
-    }
-    for (size_t i = 0; i < vp.size(); i++) {
-      sol.velocity[i] += alpha * vp[i];
-      sol.angular_velocity[i] += alpha * wp[i];
-    }
-    rep.iterations = it;
-    rep.residual = std::sqrt(dot(r, r)) * norm;
-    if (rep.residual <= mobility.options().tolerance) {
-      rep.converged = true;
-      return rep;
-    }
-    precondition();
-    const double rz_next = dot(r, z);
-    const double beta = rz_next / rz;
-    rz = rz_next;
-    for (size_t i = 0; i < p.size(); i++) p[i] = z[i] + beta * p[i];
-  }
-  rep.converged = false;
+  StressletSystem system(mobility, pb, sol, rep.strain_scale);
+  std::vector<double> s(sol.stresslet, sol.stresslet + 5 * size_t(n));
+  const CgReport cg = conjugate_gradients(
+      system, s, r, {mobility.options().tolerance, mobility.options().max_iterations});
+  std::copy(s.begin(), s.end(), sol.stresslet);
+  rep.applies = 1 + system.applies;
+  rep.iterations = cg.iterations;
+  rep.residual = cg.residual;
+  rep.converged = cg.converged;
   return rep;
 }
 

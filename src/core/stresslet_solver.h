@@ -18,6 +18,8 @@
 
 #include "mobility.h"
 
+#include <cmath>
+
 namespace fcm {
 
 struct SolveReport {
@@ -40,6 +42,13 @@ struct MobilitySolution {
   double *velocity;            // 3n: disturbance V (imposed flow not included)
   double *angular_velocity;    // 3n: disturbance Omega
 };
+
+// The dilute-limit resistance of a sphere to strain, S = (20/3) pi mu a^3 E (eq. 34): the stresslet
+// preconditioner of both PCGs, exact for an isolated sphere in the orthonormal traceless basis.
+inline double dilute_strain_resistance(double mu, double a)
+{
+  return 20.0 / 3.0 * M_PI * mu * std::pow(a, 3);
+}
 
 // |E_inf| + RMS(|F_n| / (6 pi mu a_n^2)) + RMS(|T_n| / (8 pi mu a_n^3)): the residuals' reference scale
 double strain_rate_scale(const MobilityProblem &problem, int n, double mu);

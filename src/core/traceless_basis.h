@@ -39,6 +39,14 @@ inline void basis_to_tensor(const double c[5], double t[9])
   t[5] = t[7] = r2 * c[4];
 }
 
+// The symmetric traceless tensor with coefficients c in the Voigt order xx yy zz xy xz yz.
+inline void basis_to_voigt(const double c[5], double v[6])
+{
+  double t[9];
+  basis_to_tensor(c, t);
+  v[0] = t[0], v[1] = t[4], v[2] = t[8], v[3] = t[1], v[4] = t[2], v[5] = t[5];
+}
+
 }    // namespace fcm
 
 #endif

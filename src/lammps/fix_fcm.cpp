@@ -21,13 +21,10 @@
 #include "platform.h"
 #include "update.h"
 
-#include "pair_fcm_lub.h"
+#include "fcm_near_field.h"
 
-#include "fcm_options.h"
-#include "lubrication_model.h"
-#include "lubrication_solver.h"
-#include "mobility.h"
-#include "solve_plan.h"
+#include "imposed_flow.h"
+#include "suspension_solver.h"
 #include "traceless_basis.h"
 
 #include <algorithm>
@@ -47,9 +44,12 @@ constexpr double AB[4][4] = {{1.0, 0.0, 0.0, 0.0},
                              {1.5, -0.5, 0.0, 0.0},
                              {23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0, 0.0},
                              {55.0 / 24.0, -59.0 / 24.0, 37.0 / 24.0, -9.0 / 24.0}};
-// gathered per particle: tag, x, radius, f, torque, FCM dipole (warm start), V - V_inf, Omega - Omega_inf,
-// and the previous solve's warm start (NWARM: dipole, V - V_inf, Omega - Omega_inf)
-constexpr int NPACK = 33;
+// gathered per atom at these offsets: tag (ubuf), x, radius, force, torque, the last solve's unknowns
+// (S_tot, V - V_inf, Omega - Omega_inf) and those of the solve before (COL_PREVIOUS)
+enum { PACK_TAG = 0, PACK_X = 1, PACK_RADIUS = 4, PACK_FORCE = 5, PACK_TORQUE = 8, PACK_LAST = 11 };
+constexpr int PACK_BEFORE = PACK_LAST + 11, NPACK = PACK_BEFORE + 11;
+// a near pair: two tags (ubuf) and the separation
+enum { PAIR_FIRST = 0, PAIR_SECOND = 1, PAIR_SEPARATION = 2, NPAIR_PACK = 5 };
 
 // every rank's doubles, concatenated in rank order on every rank; offset: where this rank's begin
 std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, int &offset)
@@ -74,23 +74,15 @@ void box_matrix(const double *v, double m[3][3])
   const double r[3][3] = {{v[0], v[5], v[4]}, {0.0, v[1], v[3]}, {0.0, 0.0, v[2]}};
   std::memcpy(m, r, sizeof(r));
 }
-
-// Omega_inf = (1/2) curl u_inf for u_inf = g x
-void rotation_rate(const double g[3][3], double w[3])
-{
-  w[0] = 0.5 * (g[2][1] - g[1][2]);
-  w[1] = 0.5 * (g[0][2] - g[2][0]);
-  w[2] = 0.5 * (g[1][0] - g[0][1]);
-}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), options(new fcm::FcmOptions), mu_user(0.0), order(AB4), stresslet_flag(1),
-    extrapolate_flag(1), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
-    history_dt(0.0), restored(false), setup_logged(false), deform_fix(nullptr),
-    advance_deferred(false), lub_pair(nullptr)
+    Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
+    lubrication_table(nullptr), lubrication_gap_floor(0.0), mu_user(0.0), order(AB4),
+    converge_error(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
+    setup_logged(false), deform_fix(nullptr), advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -103,7 +95,7 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   create_attribute = 1;
-  for (auto &row : flow) row[0] = row[1] = row[2] = 0.0;
+  for (double &g : flow) g = 0.0;
   for (double &v : vector) v = 0.0;
 
   bool have_mu = false, have_grid = false;
@@ -121,20 +113,20 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "grid") {
       need(3, "grid");
       for (int d = 0; d < 3; d++)
-        options->grid[d] = utils::inumeric(FLERR, arg[iarg + 1 + d], false, lmp);
+        options->mobility.grid[d] = utils::inumeric(FLERR, arg[iarg + 1 + d], false, lmp);
       have_grid = true;
       iarg += 4;
     } else if (key == "tol") {
       need(1, "tol");
-      options->tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      options->mobility.tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "maxiter") {
       need(1, "maxiter");
-      options->max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      options->mobility.max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "truncation") {
       need(1, "truncation");
-      options->truncation = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      options->mobility.truncation = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "integrator") {
       need(1, "integrator");
@@ -150,21 +142,21 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "split") {
       need(1, "split");
-      options->envelope_split = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      options->mobility.envelope_split = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "warmstart") {
       need(1, "warmstart");
       const std::string v = arg[iarg + 1];
       if (v == "extrapolate")
-        extrapolate_flag = 1;
+        options->extrapolate_warm_start = true;
       else if (v == "last")
-        extrapolate_flag = 0;
+        options->extrapolate_warm_start = false;
       else
         error->all(FLERR, "Fix fcm warmstart {} unknown: use extrapolate or last", v);
       iarg += 2;
     } else if (key == "stresslet") {
       need(1, "stresslet");
-      stresslet_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      options->stresslets = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "converge") {
       need(1, "converge");
@@ -177,18 +169,18 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       need(1, "fft");
       const std::string v = arg[iarg + 1];
       if (v == "estimate")
-        options->fft_effort = fcm::PlanEffort::Estimate;
+        options->mobility.fft_effort = fcm::PlanEffort::Estimate;
       else if (v == "measure")
-        options->fft_effort = fcm::PlanEffort::Measure;
+        options->mobility.fft_effort = fcm::PlanEffort::Measure;
       else if (v == "patient")
-        options->fft_effort = fcm::PlanEffort::Patient;
+        options->mobility.fft_effort = fcm::PlanEffort::Patient;
       else
         error->all(FLERR, "Fix fcm fft {}: use estimate, measure or patient", v);
       iarg += 2;
     } else if (key == "flow") {
       need(9, "flow");
       for (int q = 0; q < 9; q++)
-        flow[q / 3][q % 3] = utils::numeric(FLERR, arg[iarg + 1 + q], false, lmp);
+        flow[q] = utils::numeric(FLERR, arg[iarg + 1 + q], false, lmp);
       flow_flag = 1;
       iarg += 10;
     } else
@@ -196,17 +188,13 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
   }
   if (!have_mu) error->all(FLERR, "Fix fcm needs the viscosity: mu <value>");
   if (!have_grid) error->all(FLERR, "Fix fcm needs the grid: grid <nx> <ny> <nz>");
-  if (std::abs(flow[0][0] + flow[1][1] + flow[2][2]) >
-      1e-12 * (std::abs(flow[0][0]) + std::abs(flow[1][1]) + std::abs(flow[2][2])))
-    error->all(FLERR, "Fix fcm flow: the velocity gradient must be traceless (incompressible)");
 
   // LAMMPS's viscosity is in pressure x time; the core works in force units: mu / nktv2p
-  options->viscosity = mu_user / force->nktv2p;
+  options->mobility.viscosity = mu_user / force->nktv2p;
   try {
-    options->validate();
-    mobility = std::make_unique<fcm::FcmMobility>(world, *options);
-    pairs = std::make_unique<fcm::LubricationPairs>();
-  } catch (std::invalid_argument &e) {
+    if (flow_flag) fcm::ImposedFlow::constant_gradient(flow).validate();
+    solver = std::make_unique<fcm::SuspensionSolver>(world, *options);
+  } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
 
@@ -297,8 +285,23 @@ void FixFCM::init()
                  "Fix fcm solves the drag on every sphere itself: fix {} ({}) would add a second "
                  "drag; remove it",
                  f->id, f->style);
-  lub_pair = dynamic_cast<PairFCMLub *>(force->pair_match("fcm/lub", 1));
-  if (lub_pair && !lub_pair->lubrication_enabled()) lub_pair = nullptr;
+
+  // the near field's settings, from the pair style that supplies it (its init_style came first)
+  near_field = dynamic_cast<FCMNearField *>(force->pair_match("fcm/lub", 1));
+  const fcm::FcmResistanceTable *table = near_field ? near_field->lubrication_table() : nullptr;
+  if (!table) {
+    near_field = nullptr;
+    solver->without_lubrication();
+  } else if (table != lubrication_table ||
+             near_field->lubrication_gap_floor() != lubrication_gap_floor) {
+    try {
+      solver->with_lubrication(*table, near_field->lubrication_gap_floor());
+    } catch (std::logic_error &e) {
+      error->all(FLERR, "Fix fcm: {}", e.what());
+    }
+  }
+  lubrication_table = table;
+  lubrication_gap_floor = near_field ? near_field->lubrication_gap_floor() : 0.0;
 }
 
 void FixFCM::setup(int /*vflag*/)
@@ -306,17 +309,17 @@ void FixFCM::setup(int /*vflag*/)
   timing = RunTiming();
   if (restored) {    // v, omega, S and the history at this step came from the restart file
     restored = false;
-    solve(true);    // the set-up lines, before the first thermo output
+    solve(DESCRIBE);    // the set-up lines, before the first thermo output
     return;
   }
-  solve();
+  solve(SETUP);
   push_history(true);
   // the set-up solve is reported apart: keep its totals, restart the step counters
   RunTiming steps;
   steps.setup_seconds = timing.seconds;
   steps.setup_iterations = timing.iterations;
   timing = steps;
-  mobility->times.reset();
+  solver->reset_times();
 }
 
 void FixFCM::reset_dt()
@@ -429,7 +432,7 @@ void FixFCM::final_integrate()
 {
   if (advance_deferred)
     error->all(FLERR, "Fix fcm: fix deform's box flip did not happen on the step it announced");
-  solve();
+  solve(STEP);
   push_history(false);
   if (!domain->deform_vremap) return;
   lamda.resize(3 * size_t(atom->nlocal));
@@ -452,6 +455,7 @@ void FixFCM::push_history(bool overwrite_newest)
 {
   double hinv[3][3];
   box_matrix(domain->h_inv, hinv);
+  const fcm::ImposedFlow flow = imposed_flow();
   double **v = atom->v;
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -460,7 +464,7 @@ void FixFCM::push_history(bool overwrite_newest)
     if (!overwrite_newest) std::memmove(h + 3, h, 3 * (NHISTORY - 1) * sizeof(double));
     if (domain->deform_vremap) {    // H^-1 (v - u_inf): the rate of the fractional coordinates
       double u[3];
-      streaming_velocity(atom->x[i], u);
+      flow.velocity(atom->x[i], u);
       const double d[3] = {v[i][0] - u[0], v[i][1] - u[1], v[i][2] - u[2]};
       MathExtra::matvec(hinv, d, h);
     } else
@@ -474,91 +478,73 @@ void FixFCM::push_history(bool overwrite_newest)
 }
 
 /* ----------------------------------------------------------------------
-   the imposed flow u_inf = G (x - x0) + u0: the flow keyword's G about the origin, or fix deform's
-   Hdot H^-1 about the box corner with LAMMPS's streaming-velocity convention (compute temp/deform)
+   the imposed flow: the flow keyword's gradient, or fix deform's box rate (remap v), or none
 ------------------------------------------------------------------------- */
 
-void FixFCM::imposed_gradient(double g[3][3]) const
+fcm::ImposedFlow FixFCM::imposed_flow() const
 {
-  if (flow_flag) {
-    std::memcpy(g, flow, sizeof(flow));
-    return;
-  }
-  for (int a = 0; a < 3; a++) g[a][0] = g[a][1] = g[a][2] = 0.0;
-  if (!domain->deform_vremap) return;
-  double hdot[3][3], hinv[3][3];
-  box_matrix(domain->h_rate, hdot);
-  box_matrix(domain->h_inv, hinv);
-  MathExtra::times3(hdot, hinv, g);
-}
-
-void FixFCM::streaming_velocity(const double *x, double *u) const
-{
-  double g[3][3];
-  imposed_gradient(g);
-  double r[3] = {x[0], x[1], x[2]};
-  double u0[3] = {0.0, 0.0, 0.0};
-  if (!flow_flag)
-    for (int c = 0; c < 3; c++) r[c] -= domain->boxlo[c], u0[c] = domain->h_ratelo[c];
-  for (int a = 0; a < 3; a++) u[a] = u0[a] + g[a][0] * r[0] + g[a][1] * r[1] + g[a][2] * r[2];
+  if (flow_flag) return fcm::ImposedFlow::constant_gradient(flow);
+  if (!domain->deform_vremap) return fcm::ImposedFlow();
+  return fcm::ImposedFlow::box_rate(domain->h_rate, domain->h_inv, domain->boxlo,
+                                    domain->h_ratelo);
 }
 
 /* ----------------------------------------------------------------------
    every rank gets every group atom (tag order): the core spreads all of them onto its own planes
 ------------------------------------------------------------------------- */
 
-void FixFCM::gather()
+void FixFCM::gather(const fcm::ImposedFlow &flow)
 {
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  double g[3][3];
-  imposed_gradient(g);
   double omega_inf[3];
-  rotation_rate(g, omega_inf);
+  flow.rotation_rate(omega_inf);
   std::vector<double> send;
   send.reserve(size_t(nlocal) * NPACK);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    send.push_back(static_cast<double>(atom->tag[i]));
-    send.insert(send.end(), atom->x[i], atom->x[i] + 3);
-    send.push_back(atom->radius[i]);
-    send.insert(send.end(), atom->f[i], atom->f[i] + 3);
-    send.insert(send.end(), atom->torque[i], atom->torque[i] + 3);
-    send.insert(send.end(), state[i] + COL_BASIS, state[i] + COL_BASIS + 5);
-    double
-        u[3];    // the previous velocities relative to the imposed flow: the lubrication warm start
-    streaming_velocity(atom->x[i], u);
-    for (int c = 0; c < 3; c++) send.push_back(atom->v[i][c] - u[c]);
-    for (int c = 0; c < 3; c++) send.push_back(atom->omega[i][c] - omega_inf[c]);
-    send.insert(send.end(), state[i] + COL_PREVIOUS, state[i] + COL_PREVIOUS + NWARM);
+    double p[NPACK];
+    p[PACK_TAG] = ubuf(atom->tag[i]).d;
+    std::copy(atom->x[i], atom->x[i] + 3, p + PACK_X);
+    p[PACK_RADIUS] = atom->radius[i];
+    std::copy(atom->f[i], atom->f[i] + 3, p + PACK_FORCE);
+    std::copy(atom->torque[i], atom->torque[i] + 3, p + PACK_TORQUE);
+    // the last solve's unknowns: S_tot as stored, the velocities relative to the imposed flow
+    std::copy(state[i] + COL_BASIS, state[i] + COL_BASIS + 5, p + PACK_LAST);
+    double u[3];
+    flow.velocity(atom->x[i], u);
+    for (int c = 0; c < 3; c++) {
+      p[PACK_LAST + 5 + c] = atom->v[i][c] - u[c];
+      p[PACK_LAST + 8 + c] = atom->omega[i][c] - omega_inf[c];
+    }
+    std::copy(state[i] + COL_PREVIOUS, state[i] + COL_PREVIOUS + NWARM, p + PACK_BEFORE);
+    send.insert(send.end(), p, p + NPACK);
   }
   int offset;
   const std::vector<double> recv = gather_all(send, world, offset);
-  const int total = static_cast<int>(recv.size());
 
-  const int n = total / NPACK;
+  const int n = static_cast<int>(recv.size()) / NPACK;
+  auto tag_of = [&](int k) {
+    return static_cast<tagint>(ubuf(recv[size_t(k) * NPACK + PACK_TAG]).i);
+  };
   std::vector<int> order_by_tag(n);
   std::iota(order_by_tag.begin(), order_by_tag.end(), 0);
   std::sort(order_by_tag.begin(), order_by_tag.end(), [&](int a, int b) {
-    return recv[size_t(a) * NPACK] < recv[size_t(b) * NPACK];
+    return tag_of(a) < tag_of(b);
   });
   gtag.resize(n), gx.resize(3 * n), gradius.resize(n), gforce.resize(3 * n), gtorque.resize(3 * n);
-  gbasis.resize(5 * n), gvel.resize(3 * n), gomega.resize(3 * n), gstress.resize(5 * n);
-  gwarm_previous.resize(size_t(NWARM) * n), gwarm_gathered.resize(size_t(NWARM) * n);
+  gwarm_last.resize(size_t(NWARM) * n), gwarm_before.resize(size_t(NWARM) * n);
   std::vector<int> slot(n);
   for (int s = 0; s < n; s++) {
     const double *p = recv.data() + size_t(order_by_tag[s]) * NPACK;
     slot[order_by_tag[s]] = s;
-    gtag[s] = static_cast<tagint>(p[0]);
-    std::copy(p + 1, p + 4, gx.data() + 3 * s);
-    gradius[s] = p[4];
-    std::copy(p + 5, p + 8, gforce.data() + 3 * s);
-    std::copy(p + 8, p + 11, gtorque.data() + 3 * s);
-    std::copy(p + 11, p + 16, gbasis.data() + 5 * s);
-    std::copy(p + 16, p + 19, gvel.data() + 3 * s);
-    std::copy(p + 19, p + 22, gomega.data() + 3 * s);
-    std::copy(p + 11, p + 22, gwarm_gathered.data() + size_t(NWARM) * s);
-    std::copy(p + 22, p + 33, gwarm_previous.data() + size_t(NWARM) * s);
+    gtag[s] = tag_of(order_by_tag[s]);
+    std::copy(p + PACK_X, p + PACK_X + 3, gx.data() + 3 * s);
+    gradius[s] = p[PACK_RADIUS];
+    std::copy(p + PACK_FORCE, p + PACK_FORCE + 3, gforce.data() + 3 * s);
+    std::copy(p + PACK_TORQUE, p + PACK_TORQUE + 3, gtorque.data() + 3 * s);
+    std::copy(p + PACK_LAST, p + PACK_LAST + NWARM, gwarm_last.data() + size_t(NWARM) * s);
+    std::copy(p + PACK_BEFORE, p + PACK_BEFORE + NWARM, gwarm_before.data() + size_t(NWARM) * s);
   }
   local_index.assign(nlocal, -1);
   int j = offset / NPACK;
@@ -573,18 +559,22 @@ void FixFCM::gather()
 void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
                           std::vector<double> &sep)
 {
+  std::vector<FCMNearField::NearPair> mine;
+  near_field->lubrication_pairs(mine);
   std::vector<double> send;
-  for (const auto &p : lub_pair->near_pairs()) {
-    send.push_back(static_cast<double>(p.first));
-    send.push_back(static_cast<double>(p.second));
+  send.reserve(mine.size() * NPAIR_PACK);
+  for (const auto &p : mine) {
+    send.push_back(ubuf(p.first).d);
+    send.push_back(ubuf(p.second).d);
     send.insert(send.end(), p.separation, p.separation + 3);
   }
   int offset;
   const std::vector<double> recv = gather_all(send, world, offset);
   first.clear(), second.clear(), sep.clear();
-  auto slot_of = [&](double tag) {
-    const auto it = std::lower_bound(gtag.begin(), gtag.end(), static_cast<tagint>(tag));
-    return (it != gtag.end() && *it == static_cast<tagint>(tag)) ? int(it - gtag.begin()) : -1;
+  auto slot_of = [&](double packed) {
+    const auto tag = static_cast<tagint>(ubuf(packed).i);
+    const auto it = std::lower_bound(gtag.begin(), gtag.end(), tag);
+    return (it != gtag.end() && *it == tag) ? int(it - gtag.begin()) : -1;
   };
   // Each pair oriented from the lower tag, its separation rebuilt from the gathered positions (the
   // same bits on every rank) plus the periodic image the ghost atom stood for, and the pairs sorted:
@@ -597,15 +587,15 @@ void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
   };
   const double *h = domain->h, *hi = domain->h_inv;
   std::vector<Pair> found;
-  for (size_t k = 0; k < recv.size(); k += 5) {
-    const int i = slot_of(recv[k]), j = slot_of(recv[k + 1]);
+  for (size_t k = 0; k < recv.size(); k += NPAIR_PACK) {
+    const int i = slot_of(recv[k + PAIR_FIRST]), j = slot_of(recv[k + PAIR_SECOND]);
     if (i < 0 || j < 0) continue;    // a pair with an atom outside the fix group
     const double sign = i <= j ? 1.0 : -1.0;
     const int a = std::min(i, j), b = std::max(i, j);
     double d[3], ghost[3];
     for (int c = 0; c < 3; c++) {
       d[c] = gx[3 * b + c] - gx[3 * a + c];
-      ghost[c] = sign * recv[k + 2 + c] - d[c];    // a lattice vector H n, up to round-off
+      ghost[c] = sign * recv[k + PAIR_SEPARATION + c] - d[c];    // a lattice vector H n, up to round-off
     }
     const double n2 = std::round(ghost[2] * hi[2]);
     const double n1 = std::round(ghost[1] * hi[1] + ghost[2] * hi[3]);
@@ -625,202 +615,90 @@ void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
 }
 
 /* ----------------------------------------------------------------------
-   R^L (eq. 44) of every gathered near pair, on every rank: each rank evaluates a contiguous share and
-   one MPI_Allgatherv gives every rank all of them (the PCG runs replicated, ARCHITECTURE.md). A block
-   is computed from the same gathered numbers by whichever rank holds it, so the result does not
-   depend on the rank count.
+   one solve for the current configuration and forces: gather, hand to the core, write back
 ------------------------------------------------------------------------- */
 
-void FixFCM::lubrication_blocks(const std::vector<double> &sep, fcm::LubricationPairs &pairs) const
-{
-  const int nprocs = comm->nprocs, me = comm->me;
-  const size_t npairs = pairs.first.size();
-  constexpr int block = fcm::PairMatrix::SizeAtCompileTime;
-  std::vector<int> counts(nprocs), displs(nprocs);
-  for (int r = 0; r < nprocs; r++) {
-    const size_t begin = npairs * r / nprocs, end = npairs * (r + 1) / nprocs;
-    counts[r] = static_cast<int>(end - begin) * block;
-    displs[r] = static_cast<int>(begin) * block;
-  }
-  // headroom, so that a pair count that creeps up does not reallocate (and fault in) the blocks each step
-  if (pairs.correction.capacity() < npairs) pairs.correction.reserve(npairs + npairs / 4);
-  pairs.correction.resize(npairs);
-  const auto *model = lub_pair->lubrication_model();
-  for (size_t p = npairs * me / nprocs; p < npairs * (me + 1) / nprocs; p++)
-    pairs.correction[p] = model->correction(gradius[pairs.first[p]], gradius[pairs.second[p]],
-                                            sep.data() + 3 * p, options->viscosity);
-  if (nprocs > 1)
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, pairs.correction.data()->data(),
-                   counts.data(), displs.data(), MPI_DOUBLE, world);
-}
-
-/* ----------------------------------------------------------------------
-   the PCG's warm start (S_tot, and V - V_inf, Omega - Omega_inf for the lubricated solve), extrapolated
-   linearly from the last two solves, 2 x_(n-1) - x_(n-2), where both exist: the unknowns move smoothly
-   with the configuration, and the better start takes 2-3x fewer iterations in the section-5.3 runs as
-   gaps close (measured: 13 -> 4, 30 -> 9, 42 -> 16 at phi = 0.4, tolerance 1e-3). Only the start changes;
-   the answer is the converged one.
-------------------------------------------------------------------------- */
-
-void FixFCM::extrapolate_warm_start()
-{
-  if (!extrapolate_flag) return;
-  const int n = static_cast<int>(gradius.size());
-  for (int s = 0; s < n; s++) {
-    const double *cur = gwarm_gathered.data() + size_t(NWARM) * s;
-    const double *prev = gwarm_previous.data() + size_t(NWARM) * s;
-    if (std::isnan(prev[0])) continue;
-    for (int q = 0; q < 5; q++) gbasis[5 * s + q] = 2.0 * cur[q] - prev[q];
-    for (int c = 0; c < 3; c++) {
-      gvel[3 * s + c] = 2.0 * cur[5 + c] - prev[5 + c];
-      gomega[3 * s + c] = 2.0 * cur[8 + c] - prev[8 + c];
-    }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   one mobility solve for the current configuration and forces
-------------------------------------------------------------------------- */
-
-void FixFCM::solve(bool describe_only)
+void FixFCM::solve(Mode mode)
 {
   const double start = platform::walltime();
-  gather();
+  const fcm::ImposedFlow flow = imposed_flow();
+  gather(flow);
   const int n = static_cast<int>(gradius.size());
 
   fcm::PeriodicBox box;
   for (int c = 0; c < 3; c++) box.lo[c] = domain->boxlo[c];
   box.lx = domain->xprd, box.ly = domain->yprd, box.lz = domain->zprd;
   if (domain->triclinic) box.xy = domain->xy, box.xz = domain->xz, box.yz = domain->yz;
-
-  double g[3][3];
-  imposed_gradient(g);
-  const double trace = g[0][0] + g[1][1] + g[2][2];
-  if (std::abs(trace) > 1e-10 * (std::abs(g[0][0]) + std::abs(g[1][1]) + std::abs(g[2][2])))
-    error->all(FLERR,
-               "Fix fcm: the box deformation changes the volume (velocity gradient trace {}); "
-               "Stokes flow is incompressible",
-               trace);
-  double e_sym[9];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) e_sym[3 * a + b] = 0.5 * (g[a][b] + g[b][a]);
-  fcm::MobilityProblem problem;
-  fcm::tensor_to_basis(e_sym, problem.imposed_strain);
-  double omega_inf[3];
-  rotation_rate(g, omega_inf);
-
-  fcm::SceneFacts facts;
-  facts.stresslet_requested = stresslet_flag;
-  facts.imposed_strain =
-      std::any_of(problem.imposed_strain, problem.imposed_strain + 5, [](double e) {
-        return e != 0.0;
-      });
-  facts.any_force = std::any_of(gforce.begin(), gforce.end(), [](double f) {
-    return f != 0.0;
-  });
-  facts.any_torque = std::any_of(gtorque.begin(), gtorque.end(), [](double t) {
-    return t != 0.0;
-  });
-  std::vector<int> first, second;
-  std::vector<double> separation;
-  double pair_start = platform::walltime();
-  if (lub_pair) gather_pairs(first, second, separation);
+  const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
+  fcm::NearPairs pairs;
+  const double pair_start = platform::walltime();
+  if (near_field) gather_pairs(pairs.first, pairs.second, pairs.separation);
   timing.pair_seconds += platform::walltime() - pair_start;
-  facts.lubrication_requested = lub_pair != nullptr;
-  facts.near_pairs = static_cast<int>(first.size());
-  const fcm::SolvePlan plan = fcm::SolvePlan::decide(facts);
 
-  fcm::SolveReport report;
-  pairs->first.clear(), pairs->second.clear(), pairs->correction.clear(), pairs->flow_shift.clear();
+  // the checks and the plan use the same gathered data on every rank: their errors are collective
   try {
-    mobility->set_configuration(box, n, gx.data(), gradius.data());
-    if (!setup_logged) {
-      log_setup(plan);
-      setup_logged = true;
-    }
-    if (describe_only) return;
-    if (plan.lubrication) {
-      pair_start = platform::walltime();
-      pairs->first = first, pairs->second = second;
-      lubrication_blocks(separation, *pairs);
-      const double grad[9] = {g[0][0], g[0][1], g[0][2], g[1][0], g[1][1],
-                              g[1][2], g[2][0], g[2][1], g[2][2]};
-      pairs->flow_shift.clear();
-      const auto *model = lub_pair->lubrication_model();
-      for (size_t p = 0; p < first.size(); p++) {
-        const auto shift = model->held_flow_shift(gradius[first[p]], gradius[second[p]],
-                                                  separation.data() + 3 * p, grad);
-        if (std::all_of(shift.begin(), shift.end(), [](double v) {
-              return v == 0.0;
-            }))
-          continue;
-        pairs->flow_shift.resize(first.size());
-        pairs->flow_shift[p] = shift;
-      }
-      timing.pair_seconds += platform::walltime() - pair_start;
-    }
-    problem.force = plan.forces ? gforce.data() : nullptr;
-    problem.torque = plan.torques ? gtorque.data() : nullptr;
-    problem.radius = gradius.data();
-    extrapolate_warm_start();
-    report = fcm::solve_lubricated(*mobility, problem, *pairs,
-                                   {gstress.data(), gbasis.data(), gvel.data(), gomega.data()},
-                                   plan.stresslets);
-  } catch (std::exception &e) {
+    solver->prepare(box, spheres, flow, pairs);
+  } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
+  if (mode != STEP) {
+    if (!setup_logged) log_setup();
+    setup_logged = true;
+    if (comm->me == 0)
+      for (const auto &w : solver->warnings()) error->warning(FLERR, "Fix fcm: {}", w);
+  }
+  if (mode == DESCRIBE) return;
+
+  const double blocks_before = solver->times.blocks;
+  const fcm::SuspensionSolution *solution = nullptr;
+  try {
+    solution = &solver->solve(spheres, flow, pairs, gwarm_last.data(), gwarm_before.data());
+  } catch (std::exception &e) {    // a pair's block can fail on the rank that holds it alone
+    error->one(FLERR, "Fix fcm: {}", e.what());
+  }
+  timing.pair_seconds += solver->times.blocks - blocks_before;
+  const fcm::SolveReport &report = solution->report;
   timing.solves++;
   timing.applies += report.applies;
   timing.iterations += report.iterations;
   if (!report.converged) {
-    const auto msg =
-        fmt::format("Fix fcm: the {} PCG did not converge in {} iterations at step "
-                    "{} (residual {:.3g}, tolerance {:.3g}); raise maxiter or tol",
-                    plan.lubrication ? "lubrication-coupled (eq. 48-57)" : "stresslet (eq. 33)",
-                    report.iterations, update->ntimestep, report.residual, options->tolerance);
+    const auto msg = fmt::format(
+        "Fix fcm: the {} PCG did not converge in {} iterations at step {} (residual {:.3g}, "
+        "tolerance {:.3g}); raise maxiter or tol",
+        solver->plan().lubrication ? "lubrication-coupled (eq. 48-57)" : "stresslet (eq. 33)",
+        report.iterations, update->ntimestep, report.residual, options->mobility.tolerance);
     if (converge_error) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   }
 
-  double stress[6] = {0, 0, 0, 0, 0, 0};
-  for (int s = 0; s < n; s++) {
-    double t[9];
-    fcm::basis_to_tensor(gstress.data() + 5 * s, t);
-    stress[0] += t[0], stress[1] += t[4], stress[2] += t[8];
-    stress[3] += t[1], stress[4] += t[2], stress[5] += t[5];
-  }
   double **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < atom->nlocal; i++) {
     const int s = local_index[i];
     if (s < 0) continue;
-    // this solve's warm start is the next one's previous, if it came from a solve (an atom's first
+    // this solve's start is the next one's solve before, if it came from a solve (an atom's first
     // solve starts from its initial velocities: its history is still unset)
     if (std::isnan(state[i][COL_HISTORY]))
       std::fill(state[i] + COL_PREVIOUS, state[i] + COL_PREVIOUS + NWARM,
                 std::numeric_limits<double>::quiet_NaN());
     else
-      std::copy(gwarm_gathered.data() + size_t(NWARM) * s,
-                gwarm_gathered.data() + size_t(NWARM) * (s + 1), state[i] + COL_PREVIOUS);
-    double u[3];
-    streaming_velocity(atom->x[i], u);
+      std::copy(gwarm_last.data() + size_t(NWARM) * s,
+                gwarm_last.data() + size_t(NWARM) * (s + 1), state[i] + COL_PREVIOUS);
     for (int c = 0; c < 3; c++) {
-      v[i][c] = u[c] + gvel[3 * s + c];
-      omega[i][c] = omega_inf[c] + gomega[3 * s + c];
+      v[i][c] = solution->velocity[3 * s + c];
+      omega[i][c] = solution->angular_velocity[3 * s + c];
     }
-    double t[9];
-    fcm::basis_to_tensor(gstress.data() + 5 * s, t);
-    const double voigt[6] = {t[0], t[4], t[8], t[1], t[2], t[5]};
-    std::copy(voigt, voigt + 6, state[i] + COL_STRESS);
-    std::copy(gbasis.data() + 5 * s, gbasis.data() + 5 * s + 5, state[i] + COL_BASIS);
+    fcm::basis_to_voigt(solution->stresslet.data() + 5 * s, state[i] + COL_STRESS);
+    std::copy(solution->unknowns.data() + size_t(NWARM) * s,
+              solution->unknowns.data() + size_t(NWARM) * s + 5, state[i] + COL_BASIS);
   }
 
-  // global vector: iterations, residual, bulk particle stress of eq. 78 (pressure units), applies
+  // global vector: iterations, residual, bulk particle stress of eq. 78 (pressure units), applies,
+  // near pairs
   vector[0] = report.iterations;
   vector[1] = report.residual;
-  const double to_pressure = force->nktv2p / domain->xprd / domain->yprd / domain->zprd;
-  for (int q = 0; q < 6; q++) vector[2 + q] = to_pressure * stress[q];
+  for (int q = 0; q < 6; q++) vector[2 + q] = force->nktv2p * solution->bulk_stress[q];
   vector[8] = report.applies;
-  vector[9] = static_cast<double>(pairs->size());
+  vector[9] = solver->plan().lubrication ? static_cast<double>(pairs.size()) : 0.0;
   timing.seconds += platform::walltime() - start;
 }
 
@@ -836,11 +714,11 @@ void FixFCM::post_run()
 
 void FixFCM::log_timing() const
 {
-  if (comm->me != 0 || !mobility) return;
+  if (comm->me != 0 || !solver) return;
   std::string text = fmt::format("FCM timing: set-up solve {:.4g} s ({} PCG iterations)",
                                  timing.setup_seconds, timing.setup_iterations);
   if (timing.solves > 0) {
-    const fcm::PhaseTimes &t = mobility->times;
+    const fcm::PhaseTimes &t = solver->phase_times();
     const double per = 1.0 / timing.solves;
     text += fmt::format(
         "; {} step solves, {:.3g} PCG iterations and {:.3g} mobility applies per solve, {:.4g} s "
@@ -855,45 +733,32 @@ void FixFCM::log_timing() const
   utils::logmesg(lmp, text + "\n");
 }
 
-void FixFCM::log_setup(const fcm::SolvePlan &plan) const
+void FixFCM::log_setup() const
 {
-  const int n = static_cast<int>(gradius.size());
-  if (n == 0) return;
-  const auto [amin, amax] = std::minmax_element(gradius.begin(), gradius.end());
-  const double dx = std::max({domain->xprd / options->grid[0], domain->yprd / options->grid[1],
-                              domain->zprd / options->grid[2]});
-  // the dipole envelope (eq. 7) narrower than half a cell is not resolved at all
-  if (*amin / dx < 1.0)
-    error->all(FLERR,
-               "Fix fcm: grid too coarse for the envelopes: a/dx = {:.2f} for the smallest "
-               "sphere (a = {}); use a finer grid (a/dx of about 3 is the paper's choice)",
-               *amin / dx, *amin);
-  if (comm->me != 0) return;
-  if (*amin / dx < 2.0)
-    error->warning(FLERR,
-                   "Fix fcm: coarse grid, a/dx = {:.2f} for the smallest sphere; expect errors "
-                   "above 1e-3 (see doc/bench/accuracy.md)",
-                   *amin / dx);
+  if (comm->me != 0 || gradius.empty()) return;
+  const fcm::FcmOptions &o = options->mobility;
+  const fcm::SolvePlan &plan = solver->plan();
   std::string flow_text = "none";
   if (flow_flag)
     flow_text = "flow keyword (constant velocity gradient)";
   else if (domain->deform_vremap)
     flow_text = "fix deform (h_rate . h_inv, remap v)";
-  const std::string split_text = mobility->filter_fraction() > 0.0
+  const double split = solver->mobility().filter_fraction();
+  const std::string split_text = split > 0.0
       ? fmt::format("split with a Fourier filter sigma_f^2 = {:.3g} sigma_D^2 (smallest sphere)",
-                    mobility->filter_fraction())
-      : std::string(options->envelope_split ? "not split (grid too coarse for a split)"
-                                            : "not split (split no)");
+                    split)
+      : std::string(o.envelope_split ? "not split (grid too coarse for a split)"
+                                     : "not split (split no)");
   std::string text = fmt::format(
       "FCM mobility solve: {} particles, grid {}x{}x{} on {} rank(s) (z-slabs), a/dx "
       "{:.3g} to {:.3g}\n"
       "  envelopes truncated at {} sigma (up to {} grid points each), {}, viscosity {}, "
       "PCG tolerance {} "
       "(at most {} iterations), integrator {}, imposed flow: {}\n  solving:",
-      n, options->grid[0], options->grid[1], options->grid[2], comm->nprocs, *amin / dx, *amax / dx,
-      options->truncation, mobility->spreader().stencil_points(), split_text, mu_user,
-      options->tolerance, options->max_iterations,
-      order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
+      gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs,
+      solver->smallest_resolution(), solver->largest_resolution(), o.truncation,
+      solver->mobility().spreader().stencil_points(), split_text, mu_user, o.tolerance,
+      o.max_iterations, order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
   if (plan.forces) text += " force monopoles,";
   if (plan.torques) text += " torque dipoles,";
   if (plan.lubrication)
@@ -1012,7 +877,7 @@ int FixFCM::maxsize_restart()
 
 double FixFCM::memory_usage()
 {
-  const double grid =
-      3.0 * options->grid[2] * options->grid[1] * 2.0 * (options->grid[0] / 2 + 1) / comm->nprocs;
-  return (double(atom->nmax) * NSTATE + grid + 16.0 * gradius.size()) * sizeof(double);
+  // the per-atom state, the gathered copies of every atom, and the core's grid, blocks and vectors
+  const double gathered = 4.0 * NWARM * gtag.size() + local_index.capacity() / 2.0;
+  return (double(atom->nmax) * NSTATE + gathered) * sizeof(double) + double(solver->memory_bytes());
 }

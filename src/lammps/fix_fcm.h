@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    fix fcm: the force-coupling method's mobility solve (Yeo & Maxey 2010, section 2) as the integrator of
-   a suspension of spheres in Stokes flow. The numerics are in src/core (fcm::FcmMobility,
-   fcm::solve_mobility); this adapter gathers the particles, states the imposed flow, and moves atoms.
+   a suspension of spheres in Stokes flow. The numerics are in src/core (fcm::SuspensionSolver);
+   this adapter gathers the particles, states the box and the imposed flow, and moves the atoms.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIX_FCM_H
@@ -13,10 +13,10 @@
 #include <vector>
 
 namespace fcm {
-class FcmMobility;
-struct FcmOptions;
-struct SolvePlan;
-struct LubricationPairs;
+class SuspensionSolver;
+struct SuspensionOptions;
+class ImposedFlow;
+class FcmResistanceTable;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
@@ -52,10 +52,11 @@ class FixFCM : public Fix {
  protected:
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
   enum { NVECTOR = 10, RESTART_FORMAT = 2 };
-  // per-atom state columns: the stresslet output (xx yy zz xy xz yz), its traceless-basis coefficients
-  // (the PCG's warm start), the velocity history (newest first: v, or in a deforming box the disturbance
-  // velocity in fractional coordinates, H^-1 (v - u_inf)), and the warm
-  // start of the solve before (S_tot basis, V - V_inf, Omega - Omega_inf; NaN when there was none)
+  // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
+  // traceless basis, the velocity history (newest first: v, or in a deforming box the disturbance
+  // velocity in fractional coordinates, H^-1 (v - u_inf)), and the unknowns of the solve before the
+  // last (S_tot, V - V_inf, Omega - Omega_inf; NaN when there was none): with S_tot, v and omega the
+  // two warm starts of fcm::SuspensionSolver::solve
   enum {
     COL_STRESS = 0,
     COL_BASIS = 6,
@@ -66,22 +67,20 @@ class FixFCM : public Fix {
     NSTATE = 34
   };
 
-  std::unique_ptr<fcm::FcmOptions> options;
-  std::unique_ptr<fcm::FcmMobility> mobility;
-  // this step's near pairs and their R^L blocks (about 4 kB a pair), kept from step to step so that
-  // the blocks' memory is reused rather than allocated and faulted in again
-  std::unique_ptr<fcm::LubricationPairs> pairs;
-  double mu_user;          // viscosity as given (pressure x time units)
-  int order;               // Integrator
-  int stresslet_flag;      // user's stresslet yes|no
-  int extrapolate_flag;    // warmstart extrapolate (1) or last (0)
-  int converge_error;      // 1: a PCG that does not converge is an error, 0: a warning
-  int flow_flag;           // user gave a constant velocity gradient
-  double flow[3][3];       // g_ij, u_inf_i = g_ij x_j
-  double **state;          // NSTATE columns per atom
-  int nhistory;            // valid entries of the velocity history
-  double history_dt;       // time step the history was built with
-  bool restored;           // state came from a restart file: the first setup keeps it
+  std::unique_ptr<fcm::SuspensionOptions> options;
+  std::unique_ptr<fcm::SuspensionSolver> solver;
+  class FCMNearField *near_field;    // the pair style that supplies lubrication pairs, or null
+  const fcm::FcmResistanceTable *lubrication_table;    // the table the solver's model was built from
+  double lubrication_gap_floor;
+  double mu_user;        // viscosity as given (pressure x time units)
+  int order;             // Integrator
+  int converge_error;    // 1: a PCG that does not converge is an error, 0: a warning
+  int flow_flag;         // user gave a constant velocity gradient
+  double flow[9];        // g_ij row-major, u_inf_i = g_ij x_j
+  double **state;        // NSTATE columns per atom
+  int nhistory;          // valid entries of the velocity history
+  double history_dt;     // time step the history was built with
+  bool restored;         // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
 
@@ -96,12 +95,9 @@ class FixFCM : public Fix {
     long setup_iterations = 0;
   } timing;
 
-  // gathered particles in tag order, identical on every rank (gvel, gomega: V - V_inf, Omega - Omega_inf)
+  // the group's atoms gathered in tag order, identical on every rank; warm starts NWARM per atom
   std::vector<tagint> gtag;
-  std::vector<double> gx, gradius, gforce, gtorque, gbasis, gvel, gomega, gstress;
-  // warm starts (NWARM per particle, in the order of COL_PREVIOUS): the solve before's, and this
-  // solve's as gathered (before extrapolate_warm_start), which becomes the next solve's previous one
-  std::vector<double> gwarm_previous, gwarm_gathered;
+  std::vector<double> gx, gradius, gforce, gtorque, gwarm_last, gwarm_before;
   std::vector<int> local_index;    // gathered position of each local group atom (-1 otherwise)
   std::vector<double> lamda;       // fractional coordinates (final_integrate to end_of_step; scratch)
   class Fix *deform_fix;           // fix deform, when the box deforms
@@ -109,14 +105,13 @@ class FixFCM : public Fix {
   double h_before_flip[6];         // the box (Domain::h) before that flip
 
   void solve(bool describe_only = false);    // describe_only: plan and log the solve, do not run it
-  void gather();
+  // a step's solve; at set-up also the log lines, or those alone (DESCRIBE: after a restart)
+  enum Mode { STEP, SETUP, DESCRIBE };
+  void solve(Mode);
+  void gather(const fcm::ImposedFlow &);
   void gather_pairs(std::vector<int> &first, std::vector<int> &second, std::vector<double> &sep);
-  void lubrication_blocks(const std::vector<double> &sep, fcm::LubricationPairs &pairs) const;
-  void extrapolate_warm_start();
-  class PairFCMLub *lub_pair;    // the pair style that supplies the lubrication pairs, or null
-  void imposed_gradient(double g[3][3]) const;
-  void streaming_velocity(const double *x, double *u) const;
-  void log_setup(const fcm::SolvePlan &) const;
+  fcm::ImposedFlow imposed_flow() const;
+  void log_setup() const;
   void log_timing() const;
   void push_history(bool overwrite_newest);
   void advance_box();

@@ -18,6 +18,7 @@
 
 #include "contact_dance.h"
 #include "contact_exponential.h"
+#include "fcm_resistance_table.h"
 #include "lubrication_model.h"
 
 #include <cmath>
@@ -59,6 +60,49 @@ PairFCMLub::~PairFCMLub()
 }
 
 /* ----------------------------------------------------------------------
+   visit(i, j, del, r, a_mean, eps) for every pair of the half neighbor list within the cutoff,
+   del = x_i - x_j, eps = (r - a_i - a_j) / a_mean
+------------------------------------------------------------------------- */
+
+template <class Visit> void PairFCMLub::for_each_pair_within_cutoff(Visit &&visit) const
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const double eps_cut = cut_reduced - 2.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+      const double a_mean = 0.5 * (radius[i] + radius[j]);
+      const double eps = r / a_mean - 2.0;
+      if (eps < eps_cut) visit(i, j, del, r, a_mean, eps);
+    }
+  }
+}
+
+const fcm::FcmResistanceTable *PairFCMLub::lubrication_table() const
+{
+  return lub_table.get();
+}
+
+// a pair seen by two ranks (newton off, ghost j) is handed over by the rank owning the lower tag
+void PairFCMLub::lubrication_pairs(std::vector<NearPair> &pairs) const
+{
+  pairs.clear();
+  if (!lub_table) return;
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  const int newton_pair = force->newton_pair;
+  for_each_pair_within_cutoff([&](int i, int j, const double *del, double, double, double) {
+    if (newton_pair || j < nlocal || tag[i] < tag[j])
+      pairs.push_back({tag[i], tag[j], {-del[0], -del[1], -del[2]}});
+  });
+}
+
+/* ----------------------------------------------------------------------
    contact forces F = -f(eps) d on i (d from i to j), eps = (r - a_i - a_j) / a_mean
 ------------------------------------------------------------------------- */
 
@@ -66,64 +110,39 @@ void PairFCMLub::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   pvector[0] = pvector[1] = 0.0;
-  near.clear();
 
-  double **x = atom->x;
   double **f = atom->f;
-  double *radius = atom->radius;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double eps_cut = cut_reduced - 2.0;
   double eps_min = eps_cut;    // smallest reduced gap of the pairs within the cutoff on this rank
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  for_each_pair_within_cutoff([&](int i, int j, const double *del, double r, double a_mean,
+                                  double eps) {
+    eps_min = MIN(eps_min, eps);
+    // a pair seen by two ranks (newton off, ghost j) counts half on each
+    const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+    if (eps < 0.0) pvector[0] += share;
+    if (!contact) return;
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const double xtmp = x[i][0], ytmp = x[i][1], ztmp = x[i][2];
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
+    const fcm::ContactResult c = contact->evaluate(eps, a_mean);
+    if (c.regularised) pvector[1] += share;
+    if (r == 0.0) return;    // coincident centres: no line of centres to push along
+    const double fpair = c.force / r;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double delx = xtmp - x[j][0];
-      const double dely = ytmp - x[j][1];
-      const double delz = ztmp - x[j][2];
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
-      const double a_mean = 0.5 * (radius[i] + radius[j]);
-      const double eps = r / a_mean - 2.0;
-      if (eps >= eps_cut) continue;
-      eps_min = MIN(eps_min, eps);
-
-      // a pair seen by two ranks (newton off, ghost j) counts half on each
-      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      if (eps < 0.0) pvector[0] += share;
-      if (lubrication && (newton_pair || j < nlocal || atom->tag[i] < atom->tag[j]))
-        near.push_back({atom->tag[i], atom->tag[j], {-delx, -dely, -delz}});
-      if (!contact) continue;
-
-      const fcm::ContactResult c = contact->evaluate(eps, a_mean);
-      if (c.regularised) pvector[1] += share;
-      if (r == 0.0) continue;    // coincident centres: no line of centres to push along
-      const double fpair = c.force / r;
-
-      f[i][0] += delx * fpair;
-      f[i][1] += dely * fpair;
-      f[i][2] += delz * fpair;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= delx * fpair;
-        f[j][1] -= dely * fpair;
-        f[j][2] -= delz * fpair;
-      }
-
-      double evdwl = 0.0;
-      if (eflag) evdwl = c.energy - energy_offset(a_mean);
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, delx, dely, delz);
+    f[i][0] += del[0] * fpair;
+    f[i][1] += del[1] * fpair;
+    f[i][2] += del[2] * fpair;
+    if (newton_pair || j < nlocal) {
+      f[j][0] -= del[0] * fpair;
+      f[j][1] -= del[1] * fpair;
+      f[j][2] -= del[2] * fpair;
     }
-  }
+
+    double evdwl = 0.0;
+    if (eflag) evdwl = c.energy - energy_offset(a_mean);
+    if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, del[0], del[1], del[2]);
+  });
 
   // compute pair sums pvector over the ranks: the minimum is reduced here (every rank calls compute())
   // and held by rank 0 alone, so that the sum returns it unchanged
@@ -281,7 +300,8 @@ void PairFCMLub::init_style()
       error->one(FLERR, "Pair fcm/lub: atom {} has radius {}; every sphere needs a positive radius",
                  atom->tag[i], atom->radius[i]);
 
-  if (lubrication) build_lubrication_model();
+  lub_table.reset();
+  if (lubrication) read_lubrication_table();
   if (comm->me == 0) {
     const std::string law = contact ? contact->describe() : std::string("no contact force");
     if (!lubrication)
@@ -301,7 +321,7 @@ void PairFCMLub::init_style()
 
 // The FCM functions are fitted for gaps up to 0.8 (r = 2.8 a); they are dimensionless, so the file's
 // UNITS line does not restrict the unit style.
-void PairFCMLub::build_lubrication_model()
+void PairFCMLub::read_lubrication_table()
 {
   if (cut_reduced - 2.0 > fcm::LubricationModel::FIT_RANGE + 1e-12)
     error->all(
@@ -321,8 +341,8 @@ void PairFCMLub::build_lubrication_model()
       utils::logmesg(lmp, "Reading fcm/lub resistance table {} with DATE: {}\n", path, date);
   }
   try {
-    lub_model =
-        std::make_shared<fcm::LubricationModel>(fcm::FcmResistanceTable::read(path), lub_gap_min);
+    fcm::LubricationModel::check_gap_floor(lub_gap_min);
+    lub_table = std::make_unique<fcm::FcmResistanceTable>(fcm::FcmResistanceTable::read(path));
   } catch (std::exception &e) {
     error->all(FLERR, "Pair fcm/lub: {}", e.what());
   }

@@ -8,6 +8,7 @@
 #ifndef LMP_PAIR_FCM_LUB_H
 #define LMP_PAIR_FCM_LUB_H
 
+#include "fcm_near_field.h"
 #include "pair.h"
 
 #include <memory>
@@ -16,12 +17,12 @@
 
 namespace fcm {
 class ContactLaw;
-class LubricationModel;
+class FcmResistanceTable;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
 
-class PairFCMLub : public Pair {
+class PairFCMLub : public Pair, public FCMNearField {
  public:
   PairFCMLub(class LAMMPS *);
   ~PairFCMLub() override;
@@ -38,19 +39,10 @@ class PairFCMLub : public Pair {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
 
-  // Pair cutoff in units of the pair's mean radius (r/a for equal spheres), and whether lubrication is on.
-  double cutoff_reduced() const { return cut_reduced; }
-  bool lubrication_enabled() const { return lubrication; }
-
-  // The pairs within the cutoff seen by this rank's last compute(), each once over all ranks:
-  // the two atoms' tags and the separation x_second - x_first (minimum image, from the ghost atoms).
-  struct NearPair {
-    tagint first, second;
-    double separation[3];
-  };
-  const std::vector<NearPair> &near_pairs() const { return near; }
-  // R^L of a pair (built at init_style when lubrication is on, else null)
-  const fcm::LubricationModel *lubrication_model() const { return lub_model.get(); }
+  // FCMNearField
+  const fcm::FcmResistanceTable *lubrication_table() const override;
+  double lubrication_gap_floor() const override { return lub_gap_min; }
+  void lubrication_pairs(std::vector<NearPair> &pairs) const override;
 
  protected:
   enum ContactKind { CONTACT_NONE = 0, CONTACT_EXP = 1, CONTACT_DANCE = 2 };
@@ -62,15 +54,15 @@ class PairFCMLub : public Pair {
   int lubrication;            // 1 if lubrication corrections are requested
   std::string table_file;     // FCM resistance functions (eq. 45, Tables 1, 3)
   double lub_gap_min;         // lubrication functions held below this gap
-  std::shared_ptr<fcm::LubricationModel> lub_model;
+  std::unique_ptr<fcm::FcmResistanceTable> lub_table;    // read at init_style when lubrication is on
   std::unique_ptr<fcm::ContactLaw> contact;
   double *maxrad;    // per-type largest radius, for init_one()
   bool warned_overlap;
-  std::vector<NearPair> near;
 
   void allocate();
   void build_contact_law();
-  void build_lubrication_model();
+  void read_lubrication_table();
+  template <class Visit> void for_each_pair_within_cutoff(Visit &&visit) const;
   double energy_offset(double a_mean) const;
 };
 

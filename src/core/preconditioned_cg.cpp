@@ -1,0 +1,50 @@
+#include "preconditioned_cg.h"
+
+#include <cstddef>
+
+namespace fcm {
+
+double CgSystem::dot(const Vec &a, const Vec &b) const
+{
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); i++) s += a[i] * b[i];
+  return s;
+}
+
+// eq. 48-57 in the notation of eq. 33: z = P^-1 r, p = z + beta p, alpha = (r, z) / (p, A p)
+CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vector<double> &r,
+                             const CgOptions &options)
+{
+  CgReport report;
+  report.residual = system.residual_norm(r);
+  report.converged = report.residual <= options.tolerance;
+  if (report.converged) return report;
+
+  std::vector<double> z(r.size()), ap(r.size());
+  system.precondition(r, z);
+  std::vector<double> p = z;
+  system.redirected(r, 0.0);
+  double rz = system.dot(r, z);
+  for (int it = 1; it <= options.max_iterations; it++) {
+    system.apply(p, ap);
+    const double alpha = rz / system.dot(p, ap);    // eq. 51
+    for (std::size_t k = 0; k < x.size(); k++) {         // eq. 52, 53
+      x[k] += alpha * p[k];
+      r[k] -= alpha * ap[k];
+    }
+    system.stepped(alpha);
+    report.iterations = it;
+    report.residual = system.residual_norm(r);
+    report.converged = report.residual <= options.tolerance;
+    if (report.converged) return report;
+    system.precondition(r, z);    // eq. 54
+    const double rz_next = system.dot(r, z);
+    const double beta = rz_next / rz;    // eq. 55
+    rz = rz_next;
+    for (std::size_t k = 0; k < p.size(); k++) p[k] = z[k] + beta * p[k];    // eq. 56
+    system.redirected(r, beta);
+  }
+  return report;
+}
+
+}    // namespace fcm

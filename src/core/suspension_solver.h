@@ -1,0 +1,125 @@
+/* One step's solve of a suspension (Yeo & Maxey 2010, sections 2-3): the spheres, the box, the imposed
+   flow and the near pairs in; the velocities, the stresslets and the bulk stress out. Everything that a
+   step's solve decides or keeps lives here: the run-dependent checks (grid resolution with the box's
+   tilt), the plan of what the scene needs (solve_plan.h), the lubrication model and this rank's R^L
+   blocks, the held pairs' flow shifts, the PCG's warm start, and the bulk stress of eq. 78.
+
+   Data layout: every rank passes the same spheres in the same order (the adapter's tag order) and the
+   same near pairs; each rank builds and keeps R^L for its own contiguous share of the pairs
+   (lubrication_solver.h sums the products), and every rank ends with the same results. All calls but
+   the accessors are collective over the communicator. */
+
+#ifndef FCM_SUSPENSION_SOLVER_H
+#define FCM_SUSPENSION_SOLVER_H
+
+#include "fcm_options.h"
+#include "imposed_flow.h"
+#include "lubrication_model.h"
+#include "lubrication_solver.h"
+#include "mobility.h"
+#include "solve_plan.h"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fcm {
+
+// The spheres of one step, in one order that every rank shares.
+struct Suspension {
+  int n = 0;
+  const double *x = nullptr;         // 3n centres
+  const double *radius = nullptr;    // n
+  const double *force = nullptr;     // 3n, on the fluid (the sum of the forces on the sphere)
+  const double *torque = nullptr;    // 3n
+};
+
+// The pairs within the lubrication cutoff, each once, first < second, in the same order on every rank.
+struct NearPairs {
+  std::vector<int> first, second;
+  std::vector<double> separation;    // 3 per pair: x_second - x_first, minimum image
+  size_t size() const { return first.size(); }
+  void clear() { first.clear(), second.clear(), separation.clear(); }
+};
+
+// The unknowns that a solve starts from and ends with, per sphere in this order: S_tot (5, traceless
+// basis), V - V_inf (3), Omega - Omega_inf (3).
+constexpr int UNKNOWNS_PER_SPHERE = 11;
+
+struct SuspensionOptions {
+  FcmOptions mobility;
+  bool stresslets = true;                // the user's stresslet yes|no (solve_plan.h)
+  bool extrapolate_warm_start = true;    // start from 2 x_(n-1) - x_(n-2) where both exist
+};
+
+struct SuspensionSolution {
+  // per sphere, in the suspension's order
+  std::vector<double> velocity, angular_velocity;    // V, Omega, the imposed flow included
+  std::vector<double> stresslet;                     // S of eq. 68, 5 per sphere (traceless basis)
+  std::vector<double> unknowns;                      // UNKNOWNS_PER_SPHERE: the next warm start
+  std::array<double, 6> bulk_stress{};    // eq. 78, (1/V) sum_n S_n: xx yy zz xy xz yz (force / area)
+  SolveReport report;
+};
+
+// Wall-clock seconds spent, accumulated (reset() to start again).
+struct SuspensionTimes {
+  double solve = 0.0;     // the whole of solve()
+  double blocks = 0.0;    // R^L blocks and flow shifts of the near pairs
+  void reset() { *this = SuspensionTimes(); }
+};
+
+class SuspensionSolver {
+ public:
+  // Validates the options and plans the FFTs.
+  SuspensionSolver(MPI_Comm comm, const SuspensionOptions &options);
+  ~SuspensionSolver();
+
+  // Lubrication corrections R^L = R_exact - R_FCM (eq. 44) from the FCM functions of table, held below
+  // gap_floor (lubrication_model.h); without a call (or after without_lubrication()) there are none.
+  void with_lubrication(const FcmResistanceTable &table, double gap_floor);
+  void without_lubrication();
+  bool lubrication() const { return lubrication_ != nullptr; }
+
+  // The configuration of the following solve: validates the box and the spheres (radii positive and
+  // finite, and resolved by the grid: a/dx >= 1 for the smallest, dx the spacing the tilted grid
+  // resolves) and decides the plan; throws std::invalid_argument with what is wrong and what to do.
+  // Warnings for the log (a coarse grid) are in warnings() until the next call.
+  const SolvePlan &prepare(const PeriodicBox &box, const Suspension &spheres, const ImposedFlow &flow,
+                           const NearPairs &pairs);
+  const std::vector<std::string> &warnings() const { return warnings_; }
+
+  // Solves for the configuration of the last prepare(). last and before (UNKNOWNS_PER_SPHERE each per
+  // sphere, before NaN where a sphere had no solve before last) are the unknowns of the two solves
+  // before: the warm start.
+  const SuspensionSolution &solve(const Suspension &spheres, const ImposedFlow &flow,
+                                  const NearPairs &pairs, const double *last, const double *before);
+
+  const SolvePlan &plan() const { return plan_; }
+  const FcmMobility &mobility() const { return mobility_; }
+  double smallest_resolution() const { return resolution_[0]; }    // a/dx of the smallest sphere
+  double largest_resolution() const { return resolution_[1]; }
+  const PhaseTimes &phase_times() const { return mobility_.times; }
+  // this rank's memory: the grid, its R^L blocks and the per-sphere vectors
+  size_t memory_bytes() const;
+  SuspensionTimes times;
+  void reset_times();
+
+ private:
+  MPI_Comm comm_;
+  SuspensionOptions options_;
+  FcmMobility mobility_;
+  std::unique_ptr<LubricationModel> lubrication_;
+  LubricationPairs share_;    // this rank's share of the pairs with their blocks, kept for its memory
+  SolvePlan plan_;
+  std::vector<std::string> warnings_;
+  double resolution_[2] = {0.0, 0.0};
+  SuspensionSolution solution_;
+  std::vector<double> start_;    // this solve's warm start
+
+  void build_blocks(const Suspension &spheres, const ImposedFlow &flow, const NearPairs &pairs);
+};
+
+}    // namespace fcm
+
+#endif

@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   The hand-off from the pair style that supplies the near field (pair_style fcm/lub) to fix fcm's
+   solve, the one thing the two adapters share. Fix fcm asks for the lubrication settings at init and
+   for the pairs during its solve; the pair style builds them from its neighbor list when asked, so
+   nothing is read that compute() left behind.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FCM_NEAR_FIELD_H
+#define LMP_FCM_NEAR_FIELD_H
+
+#include "lmptype.h"
+
+#include <vector>
+
+namespace fcm {
+class FcmResistanceTable;
+}
+
+namespace LAMMPS_NS {
+
+class FCMNearField {
+ public:
+  // The two atoms' tags and the separation x_second - x_first (the minimum image, from the ghosts).
+  struct NearPair {
+    tagint first, second;
+    double separation[3];
+  };
+
+  // The FCM resistance functions of the lubrication corrections (eq. 45), null with lubrication off.
+  virtual const fcm::FcmResistanceTable *lubrication_table() const = 0;
+  // The reduced gap below which the lubrication functions are held (lubrication_model.h).
+  virtual double lubrication_gap_floor() const = 0;
+  // The pairs within the lubrication cutoff in this rank's current neighbor list, each once over all
+  // ranks. Valid between the force computation of a step and its end (the ghosts are current).
+  virtual void lubrication_pairs(std::vector<NearPair> &pairs) const = 0;
+
+ protected:
+  ~FCMNearField() = default;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
