@@ -4,6 +4,7 @@
 // quantities compared are relative velocities, stresslets and rotations, which images change at
 // O((a/L)^3) ~ 1e-4 here.
 
+#include "exact_pair.h"
 #include "mobility_fixture.h"
 
 #include "contact_dance.h"
@@ -104,26 +105,41 @@ TEST(SeedSection4, PairSettlingSideBySideRotates)
 // contact with R_ref = 2.001, in an unbounded fluid (the FCM pair mobility in closed form, as the seed
 // computes it). An open trajectory that never reaches the contact range comes out where it went in
 // (Delta y_i = 0.8: the paper's 0.800); trajectories stopped by the contact force all leave on the one
-// that grazes the contact range: 0.70 here, 0.631 in the paper, 0.71 in Ingber et al.'s boundary
-// elements with roughness 5e-4 (seed section 4.3).
+// that grazes the contact range (0.631 in the paper, 0.71 in Ingber et al.'s boundary elements with
+// roughness 5e-4, seed section 4.3). The reference is a second method: the same pair, contact law and
+// integrator with the exact two-sphere resistance functions alone (exact_pair.h), which FCM-LUB reproduces
+// up to the fit error of the FCM resistance functions (eq. 45). Measured: 0.7021 against 0.6955 (1 %) for
+// Delta y_i = 0.2, both 0.8000 for 0.8; tolerance 0.01 on Delta y_f.
 TEST(SeedSection4, PairInShearWithDanceContact)
 {
   const fcm::LubricationModel lub = model();
   const fcm::DanceContact contact(1000.0, 2.001);
   const double g[9] = {0, 1, 0, 0, 0, 0, 0, 0, 0};
   const fcm::SpheresInFlow pair({1.0, 1.0}, 1.0, g, &lub, &contact);
+  const ExactPair exact(1.0, 1.0, 1.0, g, &contact);
   auto past = [](const std::vector<double> &p) {
     return p[3] - p[0] >= 10.0;
   };
-  for (auto [dy, expect, tol] : {std::tuple{0.8, 0.800, 0.002}, std::tuple{0.2, 0.70, 0.01}}) {
-    std::vector<double> x = {5.0, -0.5 * dy, 0.0, -5.0, 0.5 * dy, 0.0};
+  for (double dy : {0.8, 0.2}) {
+    std::vector<double> x = {5.0, -0.5 * dy, 0.0, -5.0, 0.5 * dy, 0.0}, xe = x;
     pair.integrate(x, nullptr, 1e-3, 4, 200000, 1000, past, [](long, const std::vector<double> &) {
     });
-    const double dy_f = x[4] - x[1];
-    std::printf("[ shear pair ] dy_i %.1f: dy_f %.4f (paper %.3f)\n", dy, dy_f,
-                dy == 0.8 ? 0.8 : 0.631);
-    EXPECT_NEAR(dy_f, expect, tol);
+    const double eps_min = exact.integrate(xe, 1e-3, 200000, past);
+    const double dy_f = x[4] - x[1], dy_exact = xe[4] - xe[1];
+    std::printf("[ shear pair ] dy_i %.1f: dy_f %.4f, exact resistance %.4f (smallest gap %.2e; paper "
+                "%.3f)\n",
+                dy, dy_f, dy_exact, eps_min, dy == 0.8 ? 0.8 : 0.631);
     EXPECT_GE(x[3] - x[0], 10.0);
+    EXPECT_GE(xe[3] - xe[0], 10.0);
+    if (dy == 0.8) {
+      // open: fore-aft symmetry of the exact trajectory, up to the integration error
+      EXPECT_NEAR(dy_exact, 0.8, 1e-3);
+      EXPECT_GT(eps_min, 1e-3);    // never reached the contact range
+    } else {
+      EXPECT_LT(eps_min, 1e-3);    // the contact force acted
+      EXPECT_GT(dy_exact, dy + 0.3);
+    }
+    EXPECT_NEAR(dy_f, dy_exact, 0.01) << "dy_i " << dy;
   }
 }
 

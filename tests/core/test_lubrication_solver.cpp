@@ -5,6 +5,7 @@
 
 #include "lubrication_model.h"
 #include "lubrication_solver.h"
+#include "traceless_basis.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <vector>
 
 using namespace fcmtest;
 
@@ -35,6 +37,40 @@ fcm::PairMatrix random_correction(std::mt19937 &rng, double scale)
   for (int r = 0; r < 12; r++)
     for (int c = 0; c < 12; c++) m(motion[r], motion[c]) = spd(r, c);
   return m;
+}
+
+// The dense grand mobility (F, T, S) -> (V, Omega, E) of the operator, column by column, per particle
+// blocks of 11.
+Eigen::MatrixXd dense_grand_mobility(fcm::FcmMobility &m)
+{
+  const int n = m.particles(), dof = 11 * n;
+  Eigen::MatrixXd grand(dof, dof);
+  std::vector<double> f(3 * n), t(3 * n), st(5 * n), v(3 * n), w(3 * n), e(5 * n);
+  for (int col = 0; col < dof; col++) {
+    std::fill(f.begin(), f.end(), 0.0), std::fill(t.begin(), t.end(), 0.0),
+        std::fill(st.begin(), st.end(), 0.0);
+    const int p = col / 11, k = col % 11;
+    if (k < 3)
+      f[3 * p + k] = 1.0;
+    else if (k < 6)
+      t[3 * p + k - 3] = 1.0;
+    else
+      st[5 * p + k - 6] = 1.0;
+    m.apply({f.data(), t.data(), st.data()}, {v.data(), w.data(), e.data()});
+    for (int q = 0; q < n; q++) {
+      for (int c = 0; c < 3; c++)
+        grand(11 * q + c, col) = v[3 * q + c], grand(11 * q + 3 + c, col) = w[3 * q + c];
+      for (int c = 0; c < 5; c++) grand(11 * q + 6 + c, col) = e[5 * q + c];
+    }
+  }
+  return grand;
+}
+
+fcm::LubricationModel equal_sphere_model(double floor)
+{
+  return fcm::LubricationModel(fcm::FcmResistanceTable::read(std::string(FCM_SOURCE_DIR) +
+                                                             "/potentials/fcm_resistance_equal.table"),
+                               floor);
 }
 
 }    // namespace
@@ -183,4 +219,152 @@ TEST(LubricationModel, HeldPairsSeeTheImposedFlowAtTheFloorSeparation)
   }
   const double far[3] = {2.1, 1.3, 0.9};    // |r| = 2.6287, eps = 0.10: above the floor
   for (double v : model.held_flow_shift(a1, a2, far, grad)) EXPECT_EQ(v, 0.0);
+}
+
+// The held-flow branch of the coupled solve (LubricationPairs::flow_shift): a pair below the gap floor
+// takes R^L at the floor's separation with the imposed flow shifted there, so its lubrication moments are
+// R^L (gamma - shift, Omega - Omega_inf, -E_inf). Dense reference on the same operator: with K = M^-1 + L,
+//   K_gg gamma + K_ge e = F + sum_held L_g,V shift,   S = K_eg gamma + K_ee e - sum_held L_e,V shift,
+// solved directly, for three spheres: one overlapping (held) pair, one ordinary pair, a velocity gradient
+// with vorticity, forces and torques.
+TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
+{
+  const double l = 12.0, c = 6.0;
+  const fcm::PeriodicBox box = cube(l);
+  const double d01[3] = {0.8, 0.6, 0.0}, d12[3] = {0.0, 0.6, 0.8};    // unit vectors
+  const double r01 = 1.99, r12 = 2.2;                                 // eps -0.01 (held), 0.2
+  const std::vector<double> x = {c,
+                                 c,
+                                 c,
+                                 c + r01 * d01[0],
+                                 c + r01 * d01[1],
+                                 c + r01 * d01[2],
+                                 c + r01 * d01[0] + r12 * d12[0],
+                                 c + r01 * d01[1] + r12 * d12[1],
+                                 c + r01 * d01[2] + r12 * d12[2]},
+                            radius = {1.0, 1.0, 1.0};
+  const int n = 3;
+  fcm::FcmMobility m(MPI_COMM_WORLD, options(36, 36, 36, 5.0, 1e-13));
+  m.set_configuration(box, n, x.data(), radius.data());
+  const Eigen::MatrixXd grand = dense_grand_mobility(m);
+
+  const fcm::LubricationModel model = equal_sphere_model(1e-6);
+  const double grad[9] = {0.4, 1.0, -0.2, 0.1, -0.1, 0.3, 0.0, -0.5, -0.3};    // traceless
+  double e_sym[9], strain[5];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) e_sym[3 * a + b] = 0.5 * (grad[3 * a + b] + grad[3 * b + a]);
+  fcm::tensor_to_basis(e_sym, strain);
+  fcm::LubricationPairs pairs;
+  int held = 0;
+  for (auto [i, j] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{0, 2}}) {
+    const double r[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+    pairs.first.push_back(i), pairs.second.push_back(j);
+    pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
+    pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
+    for (double v : pairs.flow_shift.back())
+      if (v != 0.0) {
+        held++;
+        break;
+      }
+  }
+  ASSERT_EQ(held, 1);    // (0, 1) only
+
+  Eigen::MatrixXd k = grand.inverse();
+  const auto force = random_vector(3 * n, 51), torque = random_vector(3 * n, 52);
+  Eigen::VectorXd known_f(6 * n), known_e(5 * n), stress_shift = Eigen::VectorXd::Zero(5 * n);
+  for (int q = 0; q < n; q++) {
+    for (int cc = 0; cc < 3; cc++)
+      known_f(6 * q + cc) = force[3 * q + cc], known_f(6 * q + 3 + cc) = torque[3 * q + cc];
+    for (int cc = 0; cc < 5; cc++) known_e(5 * q + cc) = -strain[cc];
+  }
+  for (size_t p = 0; p < pairs.size(); p++) {
+    const int at[2] = {pairs.first[p], pairs.second[p]};
+    for (int a = 0; a < 2; a++)
+      for (int b = 0; b < 2; b++) {
+        k.block<11, 11>(11 * at[a], 11 * at[b]) += pairs.correction[p].block<11, 11>(11 * a, 11 * b);
+        for (int cc = 0; cc < 3; cc++) {
+          const double s = pairs.flow_shift[p][3 * b + cc];
+          for (int row = 0; row < 6; row++)
+            known_f(6 * at[a] + row) += pairs.correction[p](11 * a + row, 11 * b + cc) * s;
+          for (int row = 0; row < 5; row++)
+            stress_shift(5 * at[a] + row) += pairs.correction[p](11 * a + 6 + row, 11 * b + cc) * s;
+        }
+      }
+  }
+  Eigen::MatrixXd kgg(6 * n, 6 * n), kge(6 * n, 5 * n), keg(5 * n, 6 * n), kee(5 * n, 5 * n);
+  auto motion = [](int r) { return 11 * (r / 6) + r % 6; };
+  auto rate = [](int r) { return 11 * (r / 5) + 6 + r % 5; };
+  for (int r = 0; r < 6 * n; r++) {
+    for (int cc = 0; cc < 6 * n; cc++) kgg(r, cc) = k(motion(r), motion(cc));
+    for (int cc = 0; cc < 5 * n; cc++) kge(r, cc) = k(motion(r), rate(cc));
+  }
+  for (int r = 0; r < 5 * n; r++) {
+    for (int cc = 0; cc < 6 * n; cc++) keg(r, cc) = k(rate(r), motion(cc));
+    for (int cc = 0; cc < 5 * n; cc++) kee(r, cc) = k(rate(r), rate(cc));
+  }
+  const Eigen::VectorXd gamma = kgg.lu().solve(known_f - kge * known_e);
+  const Eigen::VectorXd stress = keg * gamma + kee * known_e - stress_shift;
+
+  fcm::MobilityProblem pb;
+  pb.force = force.data(), pb.torque = torque.data(), pb.radius = radius.data();
+  std::copy(strain, strain + 5, pb.imposed_strain);
+  std::vector<double> s_out(5 * n), s_tot(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
+  const fcm::SolveReport rep = fcm::solve_lubricated(
+      m, pb, pairs, {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
+  EXPECT_TRUE(rep.converged);
+  const double gscale = gamma.cwiseAbs().maxCoeff(), sscale = stress.cwiseAbs().maxCoeff();
+  double gerr = 0, serr = 0, rel01 = 0, rel01_dense = 0;
+  for (int q = 0; q < n; q++) {
+    for (int cc = 0; cc < 3; cc++)
+      gerr = std::max({gerr, std::abs(vel[3 * q + cc] - gamma(6 * q + cc)),
+                       std::abs(omg[3 * q + cc] - gamma(6 * q + 3 + cc))});
+    for (int cc = 0; cc < 5; cc++) serr = std::max(serr, std::abs(s_out[5 * q + cc] - stress(5 * q + cc)));
+  }
+  for (int cc = 0; cc < 3; cc++)
+    rel01 += (vel[3 + cc] - vel[cc]) * d01[cc], rel01_dense += (gamma(6 + cc) - gamma(cc)) * d01[cc];
+  std::printf("[ held pair pcg ] %d iterations: max rel. error gamma %.1e, S %.1e vs dense solve; "
+              "disturbance closing velocity of the held pair %.6f (dense %.6f)\n",
+              rep.iterations, gerr / gscale, serr / sscale, rel01, rel01_dense);
+  EXPECT_LT(gerr / gscale, 1e-8);
+  EXPECT_LT(serr / sscale, 1e-8);
+}
+
+// The held pair alone in a pure strain along its axis: it moves as the exact pair at the floor's
+// separation r_h (the R^L of r_h plus the FCM resistance of r, which differs from that of r_h by O(r_h - r)
+// against the 1/eps lubrication), so the relative velocity is Batchelor & Green's (1 - A(r_h)) E r_h,
+// (1 - A) = 4.077 eps_h at leading order, here 8e-6 E against E (r_h - r) = 2e-2 E of the imposed flow at
+// the real centres. The relative velocity is taken from the solve's V - V_inf plus the imposed E r.
+TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
+{
+  const double floor = 1e-6, eps = -0.01, l = 24.0, c = 12.0, h = 1.0 + 0.5 * eps;
+  const std::vector<double> x = {c - h, c, c, c + h, c, c}, radius = {1.0, 1.0};
+  fcm::FcmMobility m(MPI_COMM_WORLD, options(72, 72, 72, 5.0, 1e-10));
+  m.set_configuration(cube(l), 2, x.data(), radius.data());
+  const fcm::LubricationModel model = equal_sphere_model(floor);
+  const double grad[9] = {1.0, 0, 0, 0, -0.5, 0, 0, 0, -0.5};
+  double strain[5];
+  fcm::tensor_to_basis(grad, strain);
+  const double sep[3] = {2.0 * h, 0.0, 0.0};
+  double closing[2];
+  for (int shifted = 0; shifted < 2; shifted++) {
+    fcm::LubricationPairs pairs;
+    pairs.first = {0}, pairs.second = {1};
+    pairs.correction = {model.correction(1.0, 1.0, sep, 1.0)};
+    if (shifted) pairs.flow_shift = {model.held_flow_shift(1.0, 1.0, sep, grad)};
+    fcm::MobilityProblem pb;
+    pb.radius = radius.data();
+    std::copy(strain, strain + 5, pb.imposed_strain);
+    std::vector<double> s(10), s_tot(10, 0.0), v(6, 0.0), w(6, 0.0);
+    const fcm::SolveReport rep =
+        fcm::solve_lubricated(m, pb, pairs, {s.data(), s_tot.data(), v.data(), w.data()}, true);
+    EXPECT_TRUE(rep.converged);
+    closing[shifted] = (v[3] - v[0]) + grad[0] * sep[0];
+  }
+  const double exact = 4.077 * floor * (2.0 + floor);
+  std::printf("[ held pair ] eps %.2f in strain: relative velocity %.4e with the flow shift, B&G at the "
+              "floor %.4e; %.4e with the flow at the real centres\n",
+              eps, closing[1], exact, closing[0]);
+  // measured 0.3 % above (the FCM part and the images, O((a/L)^3) ~ 1e-4): tolerance 1 %
+  EXPECT_NEAR(closing[1] / exact, 1.0, 0.01);
+  EXPECT_GT(std::abs(closing[0]), 100.0 * exact);    // the branch matters
 }
