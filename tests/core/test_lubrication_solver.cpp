@@ -368,3 +368,72 @@ TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
   EXPECT_NEAR(closing[1] / exact, 1.0, 0.01);
   EXPECT_GT(std::abs(closing[0]), 100.0 * exact);    // the branch matters
 }
+
+// Ranks: the coupled solve on MPI_COMM_WORLD (core.mpi2, core.mpi3) against the same solve on one rank,
+// a dense bidisperse-free suspension with every pair within the cutoff lubricated (real R^L), one pair held
+// at the gap floor, forces, torques and an imposed gradient.
+TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
+{
+  int nranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  fcm::PeriodicBox box = cube(8.0);
+  box.xy = 1.5;
+  auto s = random_suspension(14, 1.0, 1.0, box, 23, 0.02);
+  // sphere 0 moved into overlap with sphere 1 (eps = -0.01 along their line of centres)
+  {
+    double d[3] = {s.x[3] - s.x[0], s.x[4] - s.x[1], s.x[5] - s.x[2]};
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int c = 0; c < 3; c++) s.x[3 + c] = s.x[c] + 1.99 * d[c] / r;
+  }
+  const int n = s.n();
+  const fcm::LubricationModel model = equal_sphere_model(1e-6);
+  const double grad[9] = {0.2, 1.0, 0.0, 0.0, -0.1, 0.3, 0.1, 0.0, -0.1};
+  double e_sym[9], strain[5];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) e_sym[3 * a + b] = 0.5 * (grad[3 * a + b] + grad[3 * b + a]);
+  fcm::tensor_to_basis(e_sym, strain);
+  fcm::LubricationPairs pairs;
+  for (int i = 0; i < n; i++)
+    for (int j = i + 1; j < n; j++) {
+      double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1], s.x[3 * j + 2] - s.x[3 * i + 2]};
+      // minimum image (upper-triangular cell, tilt in xy only)
+      const double sy = std::round(r[1] / box.ly);
+      r[0] -= sy * box.xy, r[1] -= sy * box.ly;
+      r[0] -= std::round(r[0] / box.lx) * box.lx;
+      r[2] -= std::round(r[2] / box.lz) * box.lz;
+      if (std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) >= 2.8) continue;
+      pairs.first.push_back(i), pairs.second.push_back(j);
+      pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
+      pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
+    }
+  ASSERT_GT(pairs.size(), 3u);
+  const auto force = random_vector(3 * n, 61), torque = random_vector(3 * n, 62);
+  fcm::MobilityProblem pb;
+  pb.force = force.data(), pb.torque = torque.data(), pb.radius = s.radius.data();
+  std::copy(strain, strain + 5, pb.imposed_strain);
+  std::vector<double> out[2][4];
+  fcm::SolveReport rep[2];
+  for (int run = 0; run < 2; run++) {
+    fcm::FcmMobility m(run == 0 ? MPI_COMM_SELF : MPI_COMM_WORLD, options(30, 30, 30, 5.0, 1e-10));
+    m.set_configuration(box, n, s.x.data(), s.radius.data());
+    out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
+        out[run][3].assign(3 * n, 0.0);
+    rep[run] = fcm::solve_lubricated(
+        m, pb, pairs, {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()},
+        true);
+    EXPECT_TRUE(rep[run].converged);
+  }
+  EXPECT_EQ(rep[0].iterations, rep[1].iterations);
+  double worst[4] = {0, 0, 0, 0};
+  for (int f = 0; f < 4; f++) {
+    double scale = 0.0;
+    for (size_t q = 0; q < out[0][f].size(); q++)
+      worst[f] = std::max(worst[f], std::abs(out[1][f][q] - out[0][f][q])),
+      scale = std::max(scale, std::abs(out[0][f][q]));
+    worst[f] /= scale;
+  }
+  std::printf("[ lubricated ranks ] %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
+              "V %.1e, Omega %.1e against one rank\n",
+              nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
+  EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), 1e-10) << nranks << " ranks";
+}
