@@ -227,11 +227,59 @@ TEST(FcmPairMobility, AgreesWithThePeriodicSolverInALargeBox)
   // the pair blocks relative to their own size
   const double pair_scale = free.block<11, 11>(0, 11).cwiseAbs().maxCoeff() /
       std::sqrt(std::fabs(free(0, 0) * free(11, 11)));
+  // The image part of the velocity-force blocks beyond Hasimoto's constant is O(r^2 / L^3), a few per cent
+  // of the constant for the pair blocks (r = 2.58): it is computed here exactly, as the lattice sum of the
+  // periodic Gaussian kernel, M^ab = (1 / mu V) sum_{k != 0} exp(-k^2 (s_a^2 + s_b^2) / 2) (I - k k / k^2)
+  // cos(k . (x_a - x_b)) / k^2 with s = a / sqrt(pi) (eq. 6), and the solver's blocks are compared with it
+  // directly (the grid's error at a/dx = 3, ~1e-5 of the self terms, is what is left).
+  const double sig2[2] = {a1 * a1 / M_PI, a2 * a2 / M_PI};
+  double lattice[2][2][3][3] = {};
+  {
+    const double dk = 2.0 * M_PI / l;
+    const int mmax = static_cast<int>(std::ceil(std::sqrt(40.0 / sig2[0]) / dk));
+    for (int i = -mmax; i <= mmax; i++)
+      for (int j = -mmax; j <= mmax; j++)
+        for (int k = -mmax; k <= mmax; k++) {
+          const double kv[3] = {dk * i, dk * j, dk * k}, k2 = kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2];
+          if (k2 == 0.0 || k2 * sig2[0] > 40.0) continue;
+          const double phase = std::cos(kv[0] * sep[0] + kv[1] * sep[1] + kv[2] * sep[2]);
+          for (int p = 0; p < 2; p++)
+            for (int q = 0; q < 2; q++) {
+              const double w = std::exp(-0.5 * k2 * (sig2[p] + sig2[q])) / k2 * (p == q ? 1.0 : phase);
+              for (int c = 0; c < 3; c++)
+                for (int c2 = 0; c2 < 3; c2++)
+                  lattice[p][q][c][c2] += w * ((c == c2) - kv[c] * kv[c2] / k2);
+            }
+        }
+    for (auto &pq : lattice)
+      for (auto &q : pq)
+        for (auto &row : q)
+          for (double &e : row) e /= mu * l * l * l;
+  }
+  double worst_lattice = 0.0, worst_image = 0.0;
+  for (int p = 0; p < 2; p++)
+    for (int q = 0; q < 2; q++)
+      for (int c = 0; c < 3; c++)
+        for (int c2 = 0; c2 < 3; c2++) {
+          const double scale = std::sqrt(std::fabs(free(11 * p + c, 11 * p + c) * free(11 * q + c2, 11 * q + c2)));
+          worst_lattice = std::max(worst_lattice,
+                                   std::fabs(periodic(11 * p + c, 11 * q + c2) - lattice[p][q][c][c2]) / scale);
+          // the image part alone, solver against lattice sum, on the scale of Hasimoto's constant
+          const double image = lattice[p][q][c][c2] - free(11 * p + c, 11 * q + c2);
+          const double image_solver = periodic(11 * p + c, 11 * q + c2) - free(11 * p + c, 11 * q + c2);
+          worst_image = std::max(worst_image, std::fabs(image_solver - image) / std::fabs(hasimoto));
+        }
   std::printf("[ periodic ] L = 40 a, a/dx = 3: V-F image constant / Hasimoto - 1 = %.1e (worst of 12); "
-              "max |M_per - M_free| / sqrt(M_ii M_jj) = %.1e at (%d, %d), pair blocks %.1e "
-              "(their largest entry %.2f on that scale)\n",
-              worst_constant, worst, wi, wj, worst_pair, pair_scale);
-  EXPECT_LT(worst_constant, 0.05);
+              "V-F blocks against the lattice sum %.1e of the self terms, their image parts %.1e of "
+              "Hasimoto's constant; max |M_per - M_free| / sqrt(M_ii M_jj) = %.1e at (%d, %d), pair blocks "
+              "%.1e (their largest entry %.2f on that scale)\n",
+              worst_constant, worst_lattice, worst_image, worst, wi, wj, worst_pair, pair_scale);
+  // measured 1.8e-6 and 2.5e-5 (the grid's 1.8e-6 of the self terms is 14 times Hasimoto's constant)
+  EXPECT_LT(worst_lattice, 1e-5);
+  EXPECT_LT(worst_image, 2e-4);
+  // Hasimoto's constant is the image part up to O(r^2 / L^3): 6e-3 of it here, which the lattice sum above
+  // accounts for
+  EXPECT_LT(worst_constant, 0.01);
   EXPECT_LT(worst, 2e-3);
   EXPECT_LT(worst_pair, 2e-3);
 }
