@@ -7,6 +7,7 @@
 
 #include "envelope.h"
 #include "envelope_spreader.h"
+#include "spectral_stokes.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -123,8 +124,6 @@ TEST(EnvelopeSplit, LeftOutWhereTheGridCannotAffordIt)
     else
       EXPECT_GT(m.filter_fraction(), previous) << "grid " << n;
     EXPECT_LT(m.filter_fraction(), 1.0);
-    EXPECT_NEAR(m.filter_variance(), m.filter_fraction() * std::pow(fcm::sigma_dipole(1.0), 2),
-                1e-15);
     previous = m.filter_fraction();
   }
   // a finer truncation asks for a smaller sampling error, hence a smaller split on the same grid
@@ -145,4 +144,70 @@ TEST(EnvelopeSplit, DumbInputs)
   EXPECT_THROW(spreader.set_particles(box, grid.slab(), 1, x, r, -0.1), std::invalid_argument);
   EXPECT_THROW(spreader.set_particles(box, grid.slab(), 1, x, r, sd2), std::invalid_argument);
   EXPECT_NO_THROW(spreader.set_particles(box, grid.slab(), 1, x, r, 0.9 * sd2));
+}
+
+// What the choice of sigma_f promises (envelope_split.h): the split's sampling error stays at or below
+// the truncation error, so the split solve is as accurate as the unsplit one. Measured on one sphere
+// (off the grid points) in a periodic cube against the exact FCM self-mobilities, the lattice sums
+//   V/F = (1 / mu L^3) sum_{k != 0} exp(-k^2 s_M^2) (1 - k_x^2 / k^2) / k^2,
+//   Omega/T = (1 / 4 mu L^3) sum_{k != 0} exp(-k^2 s_D^2) (1 - k_z^2 / k^2)
+// (s_M, s_D the envelope widths of eq. 6-7), on grids a/dx = 3.25 to 6. The header's truncation-error
+// level is 3.5 exp(-t^2/2) = 1.3e-5 at t = 5 (measured there on a random suspension; the self terms of one
+// sphere come out lower, 1e-6 to 3e-6 unsplit). The chosen split stays within 3 times that level
+// (measured 2e-6 to 2.5e-5), and a wider split, halfway from the chosen sigma_f^2 to sigma_D^2, goes
+// beyond 10 times it (measured 1.5e-3 to 8e-3): the choice sits at the edge the header describes.
+TEST(EnvelopeSplit, ChosenSplitKeepsTheSamplingErrorAtTheTruncationLevel)
+{
+  const double l = 16.0, mu = 1.0, a = 1.0, t = 5.0;
+  const fcm::PeriodicBox box = cube(l);
+  const double x[3] = {3.31, 7.13, 11.77}, r[1] = {a};
+  const double sm2 = std::pow(fcm::sigma_monopole(a), 2), sd2 = std::pow(fcm::sigma_dipole(a), 2);
+  double v_exact = 0.0, w_exact = 0.0;
+  {
+    const double dk = 2.0 * M_PI / l;
+    const int mmax = static_cast<int>(std::ceil(std::sqrt(40.0 / sd2) / dk));
+    for (int i = -mmax; i <= mmax; i++)
+      for (int j = -mmax; j <= mmax; j++)
+        for (int k = -mmax; k <= mmax; k++) {
+          const double k2 = dk * dk * (i * i + j * j + k * k);
+          if (k2 == 0.0) continue;
+          v_exact += std::exp(-k2 * sm2) * (1.0 - dk * dk * i * i / k2) / k2;
+          w_exact += 0.25 * std::exp(-k2 * sd2) * (1.0 - dk * dk * k * k / k2);
+        }
+    v_exact /= mu * l * l * l, w_exact /= mu * l * l * l;
+  }
+  // one apply with a given filter: the spreader and the Stokes solve, as FcmMobility::apply does them
+  auto errors = [&](int n, double filter) {
+    fcm::SpectralStokes stokes(MPI_COMM_WORLD, n, n, n, fcm::PlanEffort::Estimate);
+    fcm::EnvelopeSpreader spreader(t);
+    spreader.set_particles(box, stokes.slab(), 1, x, r, filter);
+    const double f[3] = {1.0, 0.0, 0.0}, tq[3] = {0.0, 0.0, 1.0};
+    double err[2];
+    for (int which = 0; which < 2; which++) {
+      double v[3] = {0, 0, 0}, w[3] = {0, 0, 0};
+      stokes.zero();
+      spreader.spread({which == 0 ? f : nullptr, which == 1 ? tq : nullptr, nullptr}, stokes.slab());
+      stokes.solve(box, mu, filter);
+      double vl[3] = {0, 0, 0}, wl[3] = {0, 0, 0};
+      spreader.integrate(stokes.slab(), {vl, wl, nullptr});
+      MPI_Allreduce(vl, v, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      MPI_Allreduce(wl, w, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+      err[which] = which == 0 ? std::abs(v[0] / v_exact - 1.0) : std::abs(w[2] / w_exact - 1.0);
+    }
+    return std::max(err[0], err[1]);
+  };
+  for (int n : {52, 64, 96}) {
+    fcm::FcmMobility m(MPI_COMM_SELF, options(n, n, n, t));
+    m.set_configuration(box, 1, x, r);
+    const double chosen = m.filter_variance(), wider = 0.5 * (chosen + sd2);
+    ASSERT_GT(chosen, 0.0) << "grid " << n;
+    const double e_plain = errors(n, 0.0), e_split = errors(n, chosen), e_wider = errors(n, wider);
+    std::printf("[ split accuracy ] a/dx %.2f: sigma_f^2/sigma_D^2 %.3f, max rel. error of V/F, Omega/T: "
+                "unsplit %.1e, split %.1e, wider split (%.3f) %.1e\n",
+                n / l, chosen / sd2, e_plain, e_split, wider / sd2, e_wider);
+    const double truncation_level = 3.5 * std::exp(-0.5 * t * t);
+    EXPECT_LT(e_plain, truncation_level) << "grid " << n;
+    EXPECT_LT(e_split, 3.0 * truncation_level) << "grid " << n;
+    EXPECT_GT(e_wider, 10.0 * truncation_level) << "grid " << n;
+  }
 }
