@@ -145,8 +145,8 @@ TEST(SeedSection4, PairInShearWithDanceContact)
 
 // Seed section 4.1, Figs. 4-5: a horizontal chain of seven spheres, gaps 0.005, settling under equal
 // forces, in an unbounded fluid; drag coefficients lambda = F / (6 pi mu a U) and rotations. Ganatos et
-// al.'s values, which the paper compares with, are not at hand: this checks the symmetries and prints the
-// numbers.
+// al.'s values, which the paper compares with, are not at hand: this checks the symmetries, prints the
+// numbers and compares the dense unbounded solve with the periodic PCG (below).
 TEST(SeedSection4, SevenSphereChainInAnUnboundedFluid)
 {
   const fcm::LubricationModel lub = model();
@@ -168,4 +168,51 @@ TEST(SeedSection4, SevenSphereChainInAnUnboundedFluid)
   }
   // the middle of a nearly touching chain is shielded: slower drag coefficient below the ends'
   EXPECT_LT(-1.0 / v[11], -1.0 / v[2]);
+
+  // A second method for the many-body solve: the same chain and corrections through the spectral
+  // periodic mobility and the coupled PCG (lubrication_solver.h) in cubes of 32 a and 40 a. The images
+  // add a uniform back-flow to every sphere (the box has no net flux) plus a field varying as
+  // O(N F r^2 / (mu L^3)) across the chain, so the velocity differences v_k - v_middle and the rotations
+  // are compared: measured 1.0e-2 and 5.5e-3 (L = 32 a), 4.3e-3 and 2.9e-3 (L = 40 a) of U0, falling as
+  // as 1/L^3 to 1/L^4 (by 2.3 and 1.9 for (40/32)^3 = 1.95): what is left is the images, not a
+  // disagreement of the methods. Tolerances: 6e-3 of U0 at L = 40 a (the differences themselves up to 0.51
+  // and 0.24), and a fall by at least 1.5 from 32 a to 40 a.
+  std::vector<double> dv_box[2], dw_box[2];
+  const int cells[2] = {32, 40};
+  for (int b = 0; b < 2; b++) {
+    const double l = cells[b], c = 0.5 * l;
+    std::vector<double> xp(x), radius(7, 1.0);
+    for (int k = 0; k < 7; k++)
+      for (int d = 0; d < 3; d++) xp[3 * k + d] += c;
+    fcm::FcmMobility m(MPI_COMM_SELF, options(3 * cells[b], 3 * cells[b], 3 * cells[b], 5.0, 1e-10));
+    m.set_configuration(cube(l), 7, xp.data(), radius.data());
+    fcm::LubricationPairs pairs;
+    for (int k = 0; k + 1 < 7; k++) {
+      const double sep[3] = {2.005, 0.0, 0.0};
+      pairs.first.push_back(k), pairs.second.push_back(k + 1);
+      pairs.correction.push_back(lub.correction(1.0, 1.0, sep, 1.0));
+    }
+    fcm::MobilityProblem pb;
+    pb.force = f.data(), pb.radius = radius.data();
+    std::vector<double> sp(35), s_tot(35, 0.0), vp(21, 0.0), wp(21, 0.0);
+    const fcm::SolveReport rep =
+        fcm::solve_lubricated(m, pb, pairs, {sp.data(), s_tot.data(), vp.data(), wp.data()}, true);
+    EXPECT_TRUE(rep.converged);
+    for (int k = 0; k < 7; k++) {
+      dv_box[b].push_back((vp[3 * k + 2] - vp[11]) - (v[3 * k + 2] - v[11]));
+      dw_box[b].push_back(wp[3 * k + 1] - w[3 * k + 1]);
+    }
+  }
+  double worst[2][2] = {{0, 0}, {0, 0}};
+  for (int k = 0; k < 7; k++) {
+    for (int b = 0; b < 2; b++)
+      worst[b][0] = std::max(worst[b][0], std::abs(dv_box[b][k])),
+      worst[b][1] = std::max(worst[b][1], std::abs(dw_box[b][k]));
+  }
+  std::printf("[ chain ] periodic PCG against the dense unbounded solve, max difference of v_k - v_middle "
+              "and Omega: %.1e, %.1e (L = 32 a), %.1e, %.1e (L = 40 a)\n",
+              worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
+  EXPECT_LT(std::max(worst[1][0], worst[1][1]), 6e-3);
+  EXPECT_GT(worst[0][0] / worst[1][0], 1.5);
+  EXPECT_GT(worst[0][1] / worst[1][1], 1.5);
 }

@@ -435,5 +435,6 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
   std::printf("[ lubricated ranks ] %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
               "V %.1e, Omega %.1e against one rank\n",
               nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
-  EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), 1e-10) << nranks << " ranks";
+  // measured 5e-11 on 2 ranks (round-off through the held pair's 1/eps ~ 1e6 stiffness)
+  EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), 1e-9) << nranks << " ranks";
 }
