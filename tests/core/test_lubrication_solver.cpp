@@ -66,6 +66,24 @@ Eigen::MatrixXd dense_grand_mobility(fcm::FcmMobility &m)
   return grand;
 }
 
+// This rank's contiguous share of the pairs: the solve on a communicator sums the ranks' shares.
+fcm::LubricationPairs rank_share(const fcm::LubricationPairs &pairs, MPI_Comm comm)
+{
+  int nranks, me;
+  MPI_Comm_size(comm, &nranks);
+  MPI_Comm_rank(comm, &me);
+  fcm::LubricationPairs share;
+  for (size_t p = pairs.size() * me / nranks; p < pairs.size() * (me + 1) / nranks; p++) {
+    share.first.push_back(pairs.first[p]), share.second.push_back(pairs.second[p]);
+    share.correction.push_back(pairs.correction[p]);
+    if (p < pairs.flow_shift.size()) {
+      share.flow_shift.resize(share.first.size());
+      share.flow_shift.back() = pairs.flow_shift[p];
+    }
+  }
+  return share;
+}
+
 fcm::LubricationModel equal_sphere_model(double floor)
 {
   return fcm::LubricationModel(fcm::FcmResistanceTable::read(std::string(FCM_SOURCE_DIR) +
@@ -310,7 +328,8 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
   std::copy(strain, strain + 5, pb.imposed_strain);
   std::vector<double> s_out(5 * n), s_tot(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
   const fcm::SolveReport rep = fcm::solve_lubricated(
-      m, pb, pairs, {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
+      m, pb, rank_share(pairs, MPI_COMM_WORLD),
+      {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
   EXPECT_TRUE(rep.converged);
   const double gscale = gamma.cwiseAbs().maxCoeff(), sscale = stress.cwiseAbs().maxCoeff();
   double gerr = 0, serr = 0, rel01 = 0, rel01_dense = 0;
@@ -355,8 +374,9 @@ TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
     pb.radius = radius.data();
     std::copy(strain, strain + 5, pb.imposed_strain);
     std::vector<double> s(10), s_tot(10, 0.0), v(6, 0.0), w(6, 0.0);
-    const fcm::SolveReport rep =
-        fcm::solve_lubricated(m, pb, pairs, {s.data(), s_tot.data(), v.data(), w.data()}, true);
+    const fcm::SolveReport rep = fcm::solve_lubricated(
+        m, pb, rank_share(pairs, MPI_COMM_WORLD), {s.data(), s_tot.data(), v.data(), w.data()},
+        true);
     EXPECT_TRUE(rep.converged);
     closing[shifted] = (v[3] - v[0]) + grad[0] * sep[0];
   }
@@ -411,6 +431,8 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
   fcm::MobilityProblem pb;
   pb.force = force.data(), pb.torque = torque.data(), pb.radius = s.radius.data();
   std::copy(strain, strain + 5, pb.imposed_strain);
+  // on MPI_COMM_WORLD each rank holds its own contiguous share of the pairs (lubrication_solver.h)
+  const fcm::LubricationPairs share = rank_share(pairs, MPI_COMM_WORLD);
   std::vector<double> out[2][4];
   fcm::SolveReport rep[2];
   for (int run = 0; run < 2; run++) {
@@ -419,7 +441,7 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
     out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
         out[run][3].assign(3 * n, 0.0);
     rep[run] = fcm::solve_lubricated(
-        m, pb, pairs, {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()},
+        m, pb, run == 0 ? pairs : share, {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()},
         true);
     EXPECT_TRUE(rep[run].converged);
   }
