@@ -1,7 +1,7 @@
 #include "pair_trajectory.h"
 
 #include "fcm_pair_mobility.h"
-#include "traceless_basis.h"
+#include "imposed_flow.h"
 
 #include <Eigen/Dense>
 
@@ -66,10 +66,9 @@ void SpheresInFlow::velocities(const double *x, const double *force, double *v, 
           f(6 * i + c) -= push * r[c] / dist, f(6 * j + c) += push * r[c] / dist;
       }
     }
-  double e_sym[9], e5[5];
-  for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) e_sym[3 * a + b] = 0.5 * (g_[3 * a + b] + g_[3 * b + a]);
-  tensor_to_basis(e_sym, e5);
+  const ImposedFlow flow = ImposedFlow::constant_gradient(g_);
+  double e5[5];
+  flow.strain_rate(e5);
 
   Eigen::MatrixXd kgg(6 * n, 6 * n), kge(6 * n, 5 * n);
   Eigen::VectorXd e(5 * n);
@@ -81,13 +80,16 @@ void SpheresInFlow::velocities(const double *x, const double *force, double *v, 
     for (int c = 0; c < 5 * n; c++) kge(r, c) = k(row, 11 * (c / 5) + 6 + c % 5);
   }
   const Eigen::VectorXd gamma = kgg.ldlt().solve(f - kge * e);
-  const double w_inf[3] = {0.5 * (g_[7] - g_[5]), 0.5 * (g_[2] - g_[6]), 0.5 * (g_[3] - g_[1])};
-  for (int i = 0; i < n; i++)
+  double w_inf[3];
+  flow.rotation_rate(w_inf);
+  for (int i = 0; i < n; i++) {
+    double u[3];
+    flow.velocity(x + 3 * i, u);
     for (int d = 0; d < 3; d++) {
-      v[3 * i + d] = gamma(6 * i + d) + g_[3 * d] * x[3 * i] + g_[3 * d + 1] * x[3 * i + 1] +
-          g_[3 * d + 2] * x[3 * i + 2];
+      v[3 * i + d] = gamma(6 * i + d) + u[d];
       if (omega) omega[3 * i + d] = gamma(6 * i + 3 + d) + w_inf[d];
     }
+  }
 }
 
 }    // namespace fcm

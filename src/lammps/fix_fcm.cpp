@@ -18,6 +18,7 @@
 #include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair.h"
 #include "platform.h"
 #include "update.h"
 
