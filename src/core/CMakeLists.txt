@@ -11,6 +11,7 @@ add_library(fcmcore STATIC
   lubrication_solver.cpp
   preconditioned_cg.cpp
   mobility.cpp
+  near_pairs.cpp
   pair_tensors.cpp
   pair_trajectory.cpp
   periodic_box.cpp

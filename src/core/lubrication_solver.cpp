@@ -83,11 +83,11 @@ namespace {
     double strain_scale = 0.0;
     Vec gamma_all, gamma_paired;    // eq. 61 and eq. 60, accumulated
 
-    // one mobility apply: generalized force g (6n) and dipoles s (5n, or null) -> gamma (6n), E (5n)
-    void mobility_apply(const double *g, const double *s, Vec &gamma, double *e)
+    // one mobility apply: generalized force f (6n) and dipoles s (5n, or null) -> gamma (6n), E (5n)
+    void mobility_apply(const double *f, const double *s, Vec &gamma, double *e)
     {
       for (int i = 0; i < n_; i++)
-        for (int c = 0; c < 3; c++) lin_[3 * i + c] = g[6 * i + c], ang_[3 * i + c] = g[6 * i + 3 + c];
+        for (int c = 0; c < 3; c++) lin_[3 * i + c] = f[6 * i + c], ang_[3 * i + c] = f[6 * i + 3 + c];
       mobility_.apply({lin_.data(), ang_.data(), constrain_ ? s : nullptr},
                       {out_v_.data(), out_w_.data(), constrain_ ? e : nullptr});
       for (int i = 0; i < n_; i++)
@@ -231,9 +231,9 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
   std::copy(sol.fcm_dipole, sol.fcm_dipole + ns, x.begin() + nf);
 
   // eq. 48: r_f = M_Fg (F_tot - F_0) + M_Sg S_0 - psi_0,  r_s = M_FE (F_tot - F_0) + M_SE S_0 + E_inf
-  Vec g(nf), gamma_fcm(nf), r(nf + ns, 0.0);
-  for (size_t q = 0; q < nf; q++) g[q] = f_tot[q] - f0[q];
-  system.mobility_apply(g.data(), sol.fcm_dipole, gamma_fcm, r.data() + nf);
+  Vec drive(nf), gamma_fcm(nf), r(nf + ns, 0.0);
+  for (size_t q = 0; q < nf; q++) drive[q] = f_tot[q] - f0[q];
+  system.mobility_apply(drive.data(), sol.fcm_dipole, gamma_fcm, r.data() + nf);
   for (size_t q = 0; q < nf; q++) r[q] = gamma_fcm[q] - psi0[q];
   system.restrict_to_pairs(r.data());
   if (constrain)

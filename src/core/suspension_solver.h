@@ -17,6 +17,7 @@
 #include "lubrication_model.h"
 #include "lubrication_solver.h"
 #include "mobility.h"
+#include "near_pairs.h"
 #include "solve_plan.h"
 
 #include <array>
@@ -33,14 +34,6 @@ struct Suspension {
   const double *radius = nullptr;    // n
   const double *force = nullptr;     // 3n, on the fluid (the sum of the forces on the sphere)
   const double *torque = nullptr;    // 3n
-};
-
-// The pairs within the lubrication cutoff, each once, first < second, in the same order on every rank.
-struct NearPairs {
-  std::vector<int> first, second;
-  std::vector<double> separation;    // 3 per pair: x_second - x_first, minimum image
-  size_t size() const { return first.size(); }
-  void clear() { first.clear(), second.clear(), separation.clear(); }
 };
 
 // The unknowns that a solve starts from and ends with, per sphere in this order: S_tot (5, traceless
@@ -81,7 +74,7 @@ class SuspensionSolver {
   void without_lubrication();
   bool lubrication() const { return lubrication_ != nullptr; }
 
-  // The configuration of the following solve: validates the box and the spheres (radii positive and
+  // The configuration of the following solve (pairs: canonical_near_pairs, the same on every rank): validates the box and the spheres (radii positive and
   // finite, and resolved by the grid: a/dx >= 1 for the smallest, dx the spacing the tilted grid
   // resolves) and decides the plan; throws std::invalid_argument with what is wrong and what to do.
   // Warnings for the log (a coarse grid) are in warnings() until the next call.

@@ -3,6 +3,8 @@
 add_library(fcmplugin MODULE
   fcmplugin.cpp
   fix_fcm.cpp
+  fix_fcm_integrate.cpp
+  fix_fcm_state.cpp
   pair_fcm_lub.cpp
 )
 target_include_directories(fcmplugin PRIVATE ${LAMMPS_SOURCE_DIR}/src)

@@ -1,6 +1,8 @@
 /* ----------------------------------------------------------------------
-   fix fcm: gather the suspension, hand it to the core's mobility solve, write v and omega (imposed flow
-   included), and advance x by Euler or Adams-Bashforth steps (seed section 4.3).
+   fix fcm: its keywords and checks, and each step's hand-off to the core's suspension solve
+   (fcm::SuspensionSolver): gather the group's atoms and the pair style's near pairs, state the box and
+   the imposed flow, write v, omega and the stresslets back. The time integration is in
+   fix_fcm_integrate.cpp, the per-atom state and restart files in fix_fcm_state.cpp.
 
    One step in Verlet order: initial_integrate moves x with the stored velocities; pair styles and fixes
    compute forces; final_integrate - after every fix's post_force, so whatever order the fixes were
@@ -15,7 +17,6 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "math_extra.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
@@ -34,17 +35,11 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// Adams-Bashforth weights, newest velocity first, for 1 to 4 stored velocities
-constexpr double AB[4][4] = {{1.0, 0.0, 0.0, 0.0},
-                             {1.5, -0.5, 0.0, 0.0},
-                             {23.0 / 12.0, -16.0 / 12.0, 5.0 / 12.0, 0.0},
-                             {55.0 / 24.0, -59.0 / 24.0, 37.0 / 24.0, -9.0 / 24.0}};
 // gathered per atom at these offsets: tag (ubuf), x, radius, force, torque, the last solve's unknowns
 // (S_tot, V - V_inf, Omega - Omega_inf) and those of the solve before (COL_PREVIOUS)
 enum { PACK_TAG = 0, PACK_X = 1, PACK_RADIUS = 4, PACK_FORCE = 5, PACK_TORQUE = 8, PACK_LAST = 11 };
@@ -67,13 +62,6 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
                  MPI_DOUBLE, comm);
   offset = displs[me];
   return recv;
-}
-
-// the upper-triangular 3x3 matrix of a box tensor in LAMMPS's Voigt order (xx yy zz yz xz xy)
-void box_matrix(const double *v, double m[3][3])
-{
-  const double r[3][3] = {{v[0], v[5], v[4]}, {0.0, v[1], v[3]}, {0.0, 0.0, v[2]}};
-  std::memcpy(m, r, sizeof(r));
 }
 }    // namespace
 
@@ -323,161 +311,6 @@ void FixFCM::setup(int /*vflag*/)
   solver->reset_times();
 }
 
-void FixFCM::reset_dt()
-{
-  nhistory = std::min(nhistory, 1);    // Adams-Bashforth weights assume equal steps
-}
-
-/* ----------------------------------------------------------------------
-   x(n+1) = x(n) + dt sum_k beta_k w(n-k), w the stored velocities (push_history).
-
-   In a box deformed by fix deform (remap v) the particles move in fractional coordinates, lamda = H^-1
-   (x - lo), where the imposed flow is the box's own motion: d lamda/dt = H^-1 (v - u_inf), and w is that
-   rate. Adams-Bashforth advances lamda, the box is advanced to the end of the step (H + dt Hdot, as fix
-   deform will set it) and x = lo + H lamda. Positions, box and images are then those of time n+1
-   whenever forces and the mobility are evaluated (fix deform itself changes the box only at the end
-   of the step: moving x by v into the box of time n would displace pairs across the Lees-Edwards
-   boundary by gammadot L dt, and moving them with the box after the solve evaluates every step's
-   mobility in the configuration of a strain gammadot dt before, a first-order error). On a step where
-   fix deform flips the box (its pre_exchange, same time, the other cell of the lattice) the box
-   advance waits for the flip (pre_exchange below).
-------------------------------------------------------------------------- */
-
-void FixFCM::initial_integrate(int /*vflag*/)
-{
-  const int used = std::min(nhistory, order);
-  const double *beta = used > 0 ? AB[used - 1] : nullptr;
-  const double dt = update->dt;
-  double **x = atom->x;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  auto advance = [&](double *y, const double *h) {    // y += dt sum_k beta_k w(n-k)
-    for (int c = 0; c < 3; c++) {
-      double w = 0.0;
-      for (int k = 0; k < used; k++) w += beta[k] * h[3 * k + c];
-      y[c] += dt * w;
-    }
-  };
-  if (!domain->deform_vremap) {
-    if (used == 0) return;
-    for (int i = 0; i < nlocal; i++)
-      if ((mask[i] & groupbit) && !std::isnan(state[i][COL_HISTORY]))    // NaN: not yet solved
-        advance(x[i], state[i] + COL_HISTORY);
-    return;
-  }
-  lamda.resize(3 * size_t(nlocal));
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    domain->x2lamda(x[i], &lamda[3 * i]);
-    if (used > 0 && !std::isnan(state[i][COL_HISTORY]))
-      advance(&lamda[3 * i], state[i] + COL_HISTORY);
-  }
-  advance_deferred =
-      deform_fix->force_reneighbor && deform_fix->next_reneighbor == update->ntimestep;
-  if (advance_deferred)
-    std::copy(domain->h, domain->h + 6, h_before_flip);
-  else
-    advance_box();
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], x[i]);
-}
-
-// the box at the end of this step: lo + dt dlo/dt, H + dt Hdot (exact for fix deform's linear styles;
-// for the others fix deform's end_of_step sets the exact box and end_of_step below follows it)
-void FixFCM::advance_box()
-{
-  const double dt = update->dt;
-  for (int d = 0; d < 3; d++) {
-    const double length = domain->boxhi[d] - domain->boxlo[d] + dt * domain->h_rate[d];
-    domain->boxlo[d] += dt * domain->h_ratelo[d];
-    domain->boxhi[d] = domain->boxlo[d] + length;
-  }
-  domain->yz += dt * domain->h_rate[3];
-  domain->xz += dt * domain->h_rate[4];
-  domain->xy += dt * domain->h_rate[5];
-  domain->set_global_box();
-  domain->set_local_box();
-}
-
-// After fix deform's flip (its pre_exchange runs first): the same lattice in its other cell, H' = H F.
-// The fractional history becomes H'^-1 H w = F^-1 w, and the box advance of this step is made now.
-void FixFCM::pre_exchange()
-{
-  if (!advance_deferred) return;
-  advance_deferred = false;
-  double hm[3][3], him[3][3], f[3][3];
-  box_matrix(h_before_flip, hm);
-  box_matrix(domain->h_inv, him);
-  MathExtra::times3(him, hm, f);
-  for (auto &row : f)
-    for (double &e : row) e = std::round(e);    // an integer matrix; rounding removes the round-off
-  double **x = atom->x;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  lamda.resize(3 * size_t(nlocal));
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    for (int k = 0; k < NHISTORY; k++) {
-      double *w = state[i] + COL_HISTORY + 3 * k;
-      const double w0[3] = {w[0], w[1], w[2]};
-      MathExtra::matvec(f, w0, w);
-    }
-    domain->x2lamda(x[i], &lamda[3 * i]);
-  }
-  advance_box();
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], x[i]);
-}
-
-void FixFCM::final_integrate()
-{
-  if (advance_deferred)
-    error->all(FLERR, "Fix fcm: fix deform's box flip did not happen on the step it announced");
-  solve(STEP);
-  push_history(false);
-  if (!domain->deform_vremap) return;
-  lamda.resize(3 * size_t(atom->nlocal));
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) domain->x2lamda(atom->x[i], &lamda[3 * i]);
-}
-
-// after fix deform has set the box of this step: the particles keep their fractional coordinates (a
-// no-op up to round-off when advance_box predicted that box). The ghost copies follow at once, so that
-// what runs at output (compute pair/local, rdf, ...) sees the owners' positions on any number of ranks.
-void FixFCM::end_of_step()
-{
-  if (!domain->deform_vremap) return;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) domain->lamda2x(&lamda[3 * i], atom->x[i]);
-  comm->forward_comm();
-}
-
-void FixFCM::push_history(bool overwrite_newest)
-{
-  double hinv[3][3];
-  box_matrix(domain->h_inv, hinv);
-  const fcm::ImposedFlow flow = imposed_flow();
-  double **v = atom->v;
-  const int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    double *h = state[i] + COL_HISTORY;
-    if (!overwrite_newest) std::memmove(h + 3, h, 3 * (NHISTORY - 1) * sizeof(double));
-    if (domain->deform_vremap) {    // H^-1 (v - u_inf): the rate of the fractional coordinates
-      double u[3];
-      flow.velocity(atom->x[i], u);
-      const double d[3] = {v[i][0] - u[0], v[i][1] - u[1], v[i][2] - u[2]};
-      MathExtra::matvec(hinv, d, h);
-    } else
-      for (int c = 0; c < 3; c++) h[c] = v[i][c];
-    // levels this atom never had (it is new) repeat its newest velocity: its first steps are Euler's
-    for (int q = 3; q < 3 * NHISTORY; q++)
-      if (std::isnan(h[q])) h[q] = h[q % 3];
-  }
-  nhistory = overwrite_newest ? std::max(nhistory, 1) : std::min(nhistory + 1, int(NHISTORY));
-  history_dt = update->dt;
-}
-
 /* ----------------------------------------------------------------------
    the imposed flow: the flow keyword's gradient, or fix deform's box rate (remap v), or none
 ------------------------------------------------------------------------- */
@@ -554,11 +387,10 @@ void FixFCM::gather(const fcm::ImposedFlow &flow)
 }
 
 /* ----------------------------------------------------------------------
-   the pair style's near pairs from every rank, as gathered indices and separations (first -> second)
+   the pair style's near pairs from every rank, in the solve's canonical form (fcm::NearPairs)
 ------------------------------------------------------------------------- */
 
-void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
-                          std::vector<double> &sep)
+fcm::NearPairs FixFCM::gather_pairs(const fcm::PeriodicBox &box)
 {
   std::vector<FCMNearField::NearPair> mine;
   near_field->lubrication_pairs(mine);
@@ -571,48 +403,20 @@ void FixFCM::gather_pairs(std::vector<int> &first, std::vector<int> &second,
   }
   int offset;
   const std::vector<double> recv = gather_all(send, world, offset);
-  first.clear(), second.clear(), sep.clear();
   auto slot_of = [&](double packed) {
     const auto tag = static_cast<tagint>(ubuf(packed).i);
     const auto it = std::lower_bound(gtag.begin(), gtag.end(), tag);
     return (it != gtag.end() && *it == tag) ? int(it - gtag.begin()) : -1;
   };
-  // Each pair oriented from the lower tag, its separation rebuilt from the gathered positions (the
-  // same bits on every rank) plus the periodic image the ghost atom stood for, and the pairs sorted:
-  // the solve then sees the same numbers in the same order whatever the decomposition and newton
-  // setting (ghost coordinates differ from owner + box vector in the last bit, which an ill-conditioned
-  // PCG amplifies).
-  struct Pair {
-    int a, b;
-    double r[3];
-  };
-  const double *h = domain->h, *hi = domain->h_inv;
-  std::vector<Pair> found;
+  std::vector<fcm::FoundPair> found;
+  found.reserve(recv.size() / NPAIR_PACK);
   for (size_t k = 0; k < recv.size(); k += NPAIR_PACK) {
     const int i = slot_of(recv[k + PAIR_FIRST]), j = slot_of(recv[k + PAIR_SECOND]);
     if (i < 0 || j < 0) continue;    // a pair with an atom outside the fix group
-    const double sign = i <= j ? 1.0 : -1.0;
-    const int a = std::min(i, j), b = std::max(i, j);
-    double d[3], ghost[3];
-    for (int c = 0; c < 3; c++) {
-      d[c] = gx[3 * b + c] - gx[3 * a + c];
-      ghost[c] = sign * recv[k + PAIR_SEPARATION + c] - d[c];    // a lattice vector H n, up to round-off
-    }
-    const double n2 = std::round(ghost[2] * hi[2]);
-    const double n1 = std::round(ghost[1] * hi[1] + ghost[2] * hi[3]);
-    const double n0 = std::round(ghost[0] * hi[0] + ghost[1] * hi[5] + ghost[2] * hi[4]);
-    found.push_back({a,
-                     b,
-                     {d[0] + n0 * h[0] + n1 * h[5] + n2 * h[4], d[1] + n1 * h[1] + n2 * h[3],
-                      d[2] + n2 * h[2]}});
+    found.push_back({i, j, {recv[k + PAIR_SEPARATION], recv[k + PAIR_SEPARATION + 1],
+                            recv[k + PAIR_SEPARATION + 2]}});
   }
-  std::sort(found.begin(), found.end(), [](const Pair &p, const Pair &q) {
-    return std::tie(p.a, p.b, p.r[0], p.r[1], p.r[2]) < std::tie(q.a, q.b, q.r[0], q.r[1], q.r[2]);
-  });
-  for (const Pair &p : found) {
-    first.push_back(p.a), second.push_back(p.b);
-    sep.insert(sep.end(), p.r, p.r + 3);
-  }
+  return fcm::canonical_near_pairs(box, gx.data(), found);
 }
 
 /* ----------------------------------------------------------------------
@@ -633,7 +437,7 @@ void FixFCM::solve(Mode mode)
   const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
   fcm::NearPairs pairs;
   const double pair_start = platform::walltime();
-  if (near_field) gather_pairs(pairs.first, pairs.second, pairs.separation);
+  if (near_field) pairs = gather_pairs(box);
   timing.pair_seconds += platform::walltime() - pair_start;
 
   // the checks and the plan use the same gathered data on every rank: their errors are collective
@@ -778,107 +582,3 @@ double FixFCM::compute_vector(int i)
   return vector[i];
 }
 
-/* ----------------------------------------------------------------------
-   per-atom state: migrates with its atom and travels through restart files
-------------------------------------------------------------------------- */
-
-void FixFCM::grow_arrays(int nmax)
-{
-  memory->grow(state, nmax, NSTATE, "fcm:state");
-  array_atom = state;
-}
-
-void FixFCM::copy_arrays(int i, int j, int /*delflag*/)
-{
-  std::memcpy(state[j], state[i], NSTATE * sizeof(double));
-}
-
-void FixFCM::set_arrays(int i)
-{
-  // a new atom (create_atoms between runs, fix deposit or pour during one) has no velocity history:
-  // marked unset, it is not moved before its first solve, which then fills every level
-  std::memset(state[i], 0, NSTATE * sizeof(double));
-  std::fill(state[i] + COL_HISTORY, state[i] + NSTATE, std::numeric_limits<double>::quiet_NaN());
-}
-
-int FixFCM::pack_exchange(int i, double *buf)
-{
-  std::memcpy(buf, state[i], NSTATE * sizeof(double));
-  return NSTATE;
-}
-
-int FixFCM::unpack_exchange(int nlocal, double *buf)
-{
-  std::memcpy(state[nlocal], buf, NSTATE * sizeof(double));
-  return NSTATE;
-}
-
-// The first value is -RESTART_FORMAT; files of the first format began with nhistory >= 0 and held the
-// deforming box's history in x, y, z rather than in fractional coordinates.
-void FixFCM::write_restart(FILE *fp)
-{
-  double list[3 + NVECTOR] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
-  std::copy(vector, vector + NVECTOR, list + 3);
-  if (comm->me == 0) {
-    const int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3 + NVECTOR, fp);
-  }
-}
-
-void FixFCM::restart(char *buf)
-{
-  const auto *list = reinterpret_cast<const double *>(buf);
-  if (list[0] >= 0.0) {
-    if (comm->me == 0)
-      error->warning(FLERR,
-                     "Fix fcm: the restart file was written by an earlier fix fcm; its velocity "
-                     "history is not used and Adams-Bashforth restarts from its first step");
-    nhistory = 0;
-    std::copy(list + 2, list + 2 + NVECTOR, vector);
-    return;
-  }
-  nhistory = static_cast<int>(list[1]);
-  history_dt = list[2];
-  std::copy(list + 3, list + 3 + NVECTOR, vector);
-  restored = true;
-}
-
-int FixFCM::pack_restart(int i, double *buf)
-{
-  buf[0] = NSTATE + 1;    // LAMMPS convention: the count comes first
-  std::memcpy(buf + 1, state[i], NSTATE * sizeof(double));
-  return NSTATE + 1;
-}
-
-void FixFCM::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
-  if (stored != NSTATE)
-    error->one(
-        FLERR,
-        "Fix fcm: the restart file holds {} per-atom values, this fix fcm {}: it was written "
-        "by another version; restart from a data file (write_data) of that version",
-        stored, int(NSTATE));
-  std::memcpy(state[nlocal], &extra[nlocal][m + 1], NSTATE * sizeof(double));
-}
-
-int FixFCM::size_restart(int /*nlocal*/)
-{
-  return NSTATE + 1;
-}
-
-int FixFCM::maxsize_restart()
-{
-  return NSTATE + 1;
-}
-
-double FixFCM::memory_usage()
-{
-  // the per-atom state, the gathered copies of every atom, and the core's grid, blocks and vectors
-  const double gathered = 4.0 * NWARM * gtag.size() + local_index.capacity() / 2.0;
-  return (double(atom->nmax) * NSTATE + gathered) * sizeof(double) + double(solver->memory_bytes());
-}

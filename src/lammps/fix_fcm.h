@@ -17,6 +17,8 @@ class SuspensionSolver;
 struct SuspensionOptions;
 class ImposedFlow;
 class FcmResistanceTable;
+struct NearPairs;
+struct PeriodicBox;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
@@ -109,7 +111,7 @@ class FixFCM : public Fix {
   enum Mode { STEP, SETUP, DESCRIBE };
   void solve(Mode);
   void gather(const fcm::ImposedFlow &);
-  void gather_pairs(std::vector<int> &first, std::vector<int> &second, std::vector<double> &sep);
+  fcm::NearPairs gather_pairs(const fcm::PeriodicBox &);
   fcm::ImposedFlow imposed_flow() const;
   void log_setup() const;
   void log_timing() const;
