@@ -4,9 +4,9 @@
 
 #include "fcm_pair_mobility.h"
 
+#include "tensor_symbols.h"
 #include "traceless_basis.h"
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -69,9 +69,6 @@ namespace {
     return {A, B, Ap / r, Bp / r, (App - Ap / r) / r2, (Bpp - Bp / r) / r2};
   }
 
-  inline double delta(int i, int j) { return i == j ? 1.0 : 0.0; }
-  inline double levi(int i, int j, int k) { return 0.5 * (i - j) * (j - k) * (k - i); }
-
   // J, dJ[k](i,j) = d_k J_ij, ddJ[l][k](i,j) = d_l d_k J_ij at x, for one width
   struct Kernel {
     double J[3][3], dJ[3][3][3], ddJ[3][3][3][3];
@@ -95,22 +92,6 @@ namespace {
         }
     }
   };
-
-  const std::array<std::array<std::array<double, 3>, 3>, 5> &basis()
-  {
-    static const auto e = [] {
-      std::array<std::array<std::array<double, 3>, 3>, 5> out{};
-      for (int a = 0; a < 5; a++) {
-        double c[5] = {0, 0, 0, 0, 0}, t[9];
-        c[a] = 1.0;
-        basis_to_tensor(c, t);
-        for (int i = 0; i < 3; i++)
-          for (int j = 0; j < 3; j++) out[a][i][j] = t[3 * i + j];
-      }
-      return out;
-    }();
-    return e;
-  }
 
   void check_positive(double v, const char *what)
   {
@@ -141,7 +122,7 @@ FcmMobilityBlock fcm_mobility_block(double a_alpha, double a_beta, const double 
   // receiving envelope (M for V, D for Omega and E) x source envelope (M for F, D for T and S)
   const Kernel mm(x, std::hypot(sm_a, sm_b)), md(x, std::hypot(sm_a, sd_b)),
       dm(x, std::hypot(sd_a, sm_b)), dd(x, std::hypot(sd_a, sd_b));
-  const auto &e = basis();
+  const auto &e = basis_tensors();
   FcmMobilityBlock out = FcmMobilityBlock::Zero();
   // rows: V 0-2, Omega 3-5, E 6-10; columns: F 0-2, T 3-5, S 6-10
   for (int i = 0; i < 3; i++) {
@@ -164,11 +145,11 @@ FcmMobilityBlock fcm_mobility_block(double a_alpha, double a_beta, const double 
       double vs = 0, ws = 0;
       for (int k = 0; k < 3; k++)
         for (int m = 0; m < 3; m++) {
-          if (e[b][k][m] == 0.0) continue;
-          vs += e[b][k][m] * md.dJ[m][i][k];    // V_i <- S: S_km d_m J_ik
+          if (e[b][3 * k + m] == 0.0) continue;
+          vs += e[b][3 * k + m] * md.dJ[m][i][k];    // V_i <- S: S_km d_m J_ik
           for (int p = 0; p < 3; p++)
             for (int n = 0; n < 3; n++)    // Omega_i <- S: 1/2 eps_ipn S_km d_p d_m J_nk
-              ws += 0.5 * levi(i, p, n) * e[b][k][m] * dd.ddJ[p][m][n][k];
+              ws += 0.5 * levi(i, p, n) * e[b][3 * k + m] * dd.ddJ[p][m][n][k];
         }
       out(i, 6 + b) = vs;
       out(3 + i, 6 + b) = ws;
@@ -179,11 +160,11 @@ FcmMobilityBlock fcm_mobility_block(double a_alpha, double a_beta, const double 
       double ef = 0, et = 0;
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-          if (e[a][i][j] == 0.0) continue;
-          ef += e[a][i][j] * dm.dJ[j][i][c];    // E_ij <- F_c: d_j J_ic
+          if (e[a][3 * i + j] == 0.0) continue;
+          ef += e[a][3 * i + j] * dm.dJ[j][i][c];    // E_ij <- F_c: d_j J_ic
           for (int k = 0; k < 3; k++)
             for (int m = 0; m < 3; m++)    // E_ij <- T_c: 1/2 eps_kmc d_j d_m J_ik
-              et += e[a][i][j] * 0.5 * levi(k, m, c) * dd.ddJ[j][m][i][k];
+              et += e[a][3 * i + j] * 0.5 * levi(k, m, c) * dd.ddJ[j][m][i][k];
         }
       out(6 + a, c) = ef;
       out(6 + a, 3 + c) = et;
@@ -192,10 +173,11 @@ FcmMobilityBlock fcm_mobility_block(double a_alpha, double a_beta, const double 
       double es = 0;
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-          if (e[a][i][j] == 0.0) continue;
+          if (e[a][3 * i + j] == 0.0) continue;
           for (int k = 0; k < 3; k++)
             for (int m = 0; m < 3; m++)    // E_ij <- S_km: d_j d_m J_ik
-              if (e[b][k][m] != 0.0) es += e[a][i][j] * e[b][k][m] * dd.ddJ[j][m][i][k];
+              if (e[b][3 * k + m] != 0.0)
+                es += e[a][3 * i + j] * e[b][3 * k + m] * dd.ddJ[j][m][i][k];
         }
       out(6 + a, 6 + b) = es;
     }

@@ -6,6 +6,7 @@
 
 #include "pair_tensors.h"
 
+#include "tensor_symbols.h"
 #include "traceless_basis.h"
 
 #include <Eigen/Dense>
@@ -47,30 +48,17 @@ namespace {
     n /= len;
   }
 
-  // e_a as 3x3 tensors (traceless_basis.h)
+  // e_a of traceless_basis.h as Eigen matrices
   const std::array<M3, 5> &basis()
   {
     static const std::array<M3, 5> e = [] {
       std::array<M3, 5> out;
-      for (int a = 0; a < 5; a++) {
-        double c[5] = {0, 0, 0, 0, 0}, t[9];
-        c[a] = 1.0;
-        basis_to_tensor(c, t);
-        for (int i = 0; i < 3; i++)
-          for (int j = 0; j < 3; j++) out[a](i, j) = t[3 * i + j];
-      }
+      for (int a = 0; a < 5; a++)
+        out[a] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+            basis_tensors()[a].data());
       return out;
     }();
     return e;
-  }
-
-  inline double delta(int i, int j)
-  {
-    return i == j ? 1.0 : 0.0;
-  }
-  inline double levi(int i, int j, int k)
-  {
-    return 0.5 * (i - j) * (j - k) * (k - i);    // +1, -1 or 0 for i, j, k in {0, 1, 2}
   }
 
   // X d d + Y (I - d d)

@@ -12,6 +12,8 @@
 #ifndef FCM_TRACELESS_BASIS_H
 #define FCM_TRACELESS_BASIS_H
 
+#include <array>
+
 namespace fcm {
 
 constexpr int STRESSLET_DOF = 5;
@@ -37,6 +39,21 @@ inline void basis_to_tensor(const double c[5], double t[9])
   t[1] = t[3] = r2 * c[2];
   t[2] = t[6] = r2 * c[3];
   t[5] = t[7] = r2 * c[4];
+}
+
+// e_a as row-major 3x3 tensors: basis_to_tensor of the unit coefficient vectors.
+inline const std::array<std::array<double, 9>, 5> &basis_tensors()
+{
+  static const auto e = [] {
+    std::array<std::array<double, 9>, 5> out{};
+    for (int a = 0; a < 5; a++) {
+      double c[5] = {0, 0, 0, 0, 0};
+      c[a] = 1.0;
+      basis_to_tensor(c, out[a].data());
+    }
+    return out;
+  }();
+  return e;
 }
 
 }    // namespace fcm
