@@ -4,6 +4,7 @@
 
 #include "fcm_pair_mobility.h"
 
+#include "envelope.h"
 #include "tensor_symbols.h"
 #include "traceless_basis.h"
 
@@ -116,9 +117,8 @@ FcmMobilityBlock fcm_mobility_block(double a_alpha, double a_beta, const double 
   check_positive(mu, "mu");
   for (int c = 0; c < 3; c++)
     if (!std::isfinite(x[c])) throw std::invalid_argument("fcm pair mobility: x must be finite");
-  const double sqrt_pi = std::sqrt(kPi), dipole = std::cbrt(6.0 * sqrt_pi);
-  const double sm_a = a_alpha / sqrt_pi, sd_a = a_alpha / dipole;    // eq. 6, 7
-  const double sm_b = a_beta / sqrt_pi, sd_b = a_beta / dipole;
+  const double sm_a = sigma_monopole(a_alpha), sd_a = sigma_dipole(a_alpha);
+  const double sm_b = sigma_monopole(a_beta), sd_b = sigma_dipole(a_beta);
   // receiving envelope (M for V, D for Omega and E) x source envelope (M for F, D for T and S)
   const Kernel mm(x, std::hypot(sm_a, sm_b)), md(x, std::hypot(sm_a, sd_b)),
       dm(x, std::hypot(sd_a, sm_b)), dd(x, std::hypot(sd_a, sd_b));
