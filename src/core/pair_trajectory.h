@@ -8,6 +8,7 @@
 #ifndef FCM_PAIR_TRAJECTORY_H
 #define FCM_PAIR_TRAJECTORY_H
 
+#include "adams_bashforth.h"
 #include "contact_law.h"
 #include "lubrication_model.h"
 
@@ -46,10 +47,6 @@ template <class Stop, class Record>
 void SpheresInFlow::integrate(std::vector<double> &x, const double *force, double dt, int order,
                               long max_steps, int every, Stop &&stop, Record &&record) const
 {
-  static const double ab[4][4] = {{1.0, 0, 0, 0},
-                                  {1.5, -0.5, 0, 0},
-                                  {23.0 / 12, -16.0 / 12, 5.0 / 12, 0},
-                                  {55.0 / 24, -59.0 / 24, 37.0 / 24, -9.0 / 24}};
   std::vector<std::vector<double>> history;    // newest first
   std::vector<double> v(x.size());
   for (long step = 0; step <= max_steps; step++) {
@@ -59,7 +56,7 @@ void SpheresInFlow::integrate(std::vector<double> &x, const double *force, doubl
     if (done) break;
     history.insert(history.begin(), v);
     if (static_cast<int>(history.size()) > order) history.pop_back();    // order 1, 2 or 4
-    const double *w = ab[history.size() - 1];                            // start-up: lower orders
+    const double *w = kAdamsBashforth[history.size() - 1];               // start-up: lower orders
     for (size_t q = 0; q < x.size(); q++) {
       double dx = 0.0;
       for (size_t k = 0; k < history.size(); k++) dx += w[k] * history[k][q];
