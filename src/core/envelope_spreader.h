@@ -24,18 +24,12 @@
 #ifndef FCM_ENVELOPE_SPREADER_H
 #define FCM_ENVELOPE_SPREADER_H
 
+#include "grid_slab.h"
 #include "periodic_box.h"
 
 #include <vector>
 
 namespace fcm {
-
-struct GridSlab {
-  int nx = 0, ny = 0, nz = 0;
-  int nx_padded = 0;
-  int z_begin = 0, z_count = 0;    // this rank's planes
-  double *data = nullptr;
-};
 
 // Particle moments in: F, T (3 per particle), S (5 per particle, traceless basis). Empty = absent.
 struct Moments {

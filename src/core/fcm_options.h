@@ -5,7 +5,7 @@
 #ifndef FCM_OPTIONS_H
 #define FCM_OPTIONS_H
 
-#include "spectral_stokes.h"
+#include "plan_effort.h"
 
 namespace fcm {
 

@@ -13,8 +13,9 @@
 #ifndef FCM_SPECTRAL_STOKES_H
 #define FCM_SPECTRAL_STOKES_H
 
-#include "envelope_spreader.h"
+#include "grid_slab.h"
 #include "periodic_box.h"
+#include "plan_effort.h"
 
 #include <fftw3-mpi.h>
 #include <mpi.h>
@@ -22,8 +23,6 @@
 #include <vector>
 
 namespace fcm {
-
-enum class PlanEffort { Estimate, Measure, Patient };
 
 class SpectralStokes {
  public:
