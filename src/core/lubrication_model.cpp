@@ -1,27 +1,11 @@
 #include "lubrication_model.h"
 
+#include "resistance_scalars.h"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace fcm {
-
-namespace {
-
-  // a - b scalar by scalar: the tensor forms are linear in the scalars, so R_exact - R_FCM is
-  // assembled once, from the difference of the scalars
-  PairResistance difference(PairResistance a, const PairResistance &b)
-  {
-    for (auto block :
-         {&PairResistance::s11, &PairResistance::s12, &PairResistance::s21, &PairResistance::s22})
-      for (auto field : {&ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB,
-                         &ResistanceScalars::XC, &ResistanceScalars::YC, &ResistanceScalars::XG,
-                         &ResistanceScalars::YG, &ResistanceScalars::YH, &ResistanceScalars::XM,
-                         &ResistanceScalars::YM, &ResistanceScalars::ZM})
-        (a.*block).*field -= (b.*block).*field;
-    return a;
-  }
-
-}    // namespace
 
 LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floor) :
     fcm_(std::move(fcm_table)), gap_floor_(gap_floor)

@@ -25,14 +25,6 @@ namespace {
   using M5 = Eigen::Matrix<double, 5, 5>;
   using V3 = Eigen::Vector3d;
 
-  constexpr std::array<double ResistanceScalars::*, 11> kResistanceFields = {
-      &ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB,
-      &ResistanceScalars::XC, &ResistanceScalars::YC, &ResistanceScalars::XG,
-      &ResistanceScalars::YG, &ResistanceScalars::YH, &ResistanceScalars::XM,
-      &ResistanceScalars::YM, &ResistanceScalars::ZM};
-  constexpr std::array<ResistanceScalars PairResistance::*, 4> kResistanceBlocks = {
-      &PairResistance::s11, &PairResistance::s12, &PairResistance::s21, &PairResistance::s22};
-
   void check_geometry(double a1, double a2, double mu, const double d[3], V3 &n)
   {
     if (!(std::isfinite(a1) && a1 > 0.0))
@@ -144,7 +136,7 @@ namespace {
 
   const ResistanceScalars &block_of(const PairResistance &r, int alpha, int beta)
   {
-    return r.*kResistanceBlocks[2 * alpha + beta];
+    return r.*kResistanceBlocks[2 * alpha + beta].member;
   }
   const MobilityScalars &block_of(const PairMobility &m, int alpha, int beta)
   {
@@ -156,24 +148,6 @@ namespace {
   constexpr std::array<int, 10> kSE = {6, 7, 8, 9, 10, 17, 18, 19, 20, 21};
 
 }    // namespace
-
-ResistanceScalars with_parity(const ResistanceScalars &s)
-{
-  ResistanceScalars o = s;
-  o.YB = -s.YB;
-  o.XG = -s.XG;
-  o.YG = -s.YG;
-  return o;
-}
-
-MobilityScalars with_parity(const MobilityScalars &s)
-{
-  MobilityScalars o = s;
-  o.yb = -s.yb;
-  o.xg = -s.xg;
-  o.yg = -s.yg;
-  return o;
-}
 
 PairResistance equal_sphere_pair(const ResistanceScalars &s11, const ResistanceScalars &s12)
 {
@@ -293,7 +267,7 @@ PairResistance project_resistance(const PairMatrix &R, double a1, double a2, con
   std::array<PairMatrix, 44> basis_matrices;
   for (int k = 0; k < 44; k++) {
     PairResistance unit{};
-    unit.*kResistanceBlocks[k / 11].*kResistanceFields[k % 11] = 1.0;
+    resistance_scalar(unit, k / 11, k % 11) = 1.0;
     basis_matrices[k] = assemble_resistance(unit, a1, a2, d, mu);
   }
   Eigen::Matrix<double, 44, 44> gram;
@@ -305,7 +279,7 @@ PairResistance project_resistance(const PairMatrix &R, double a1, double a2, con
   }
   const Eigen::Matrix<double, 44, 1> c = gram.ldlt().solve(rhs);
   PairResistance out{};
-  for (int k = 0; k < 44; k++) out.*kResistanceBlocks[k / 11].*kResistanceFields[k % 11] = c(k);
+  for (int k = 0; k < 44; k++) resistance_scalar(out, k / 11, k % 11) = c(k);
   if (residual) {
     const double norm = R.norm();
     const PairMatrix fit = assemble_resistance(out, a1, a2, d, mu);

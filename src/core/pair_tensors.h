@@ -35,7 +35,7 @@
 
    with Kim & Karrila's d0, d1, d2 (pair_tensors.cpp), a_a the radius of the row's sphere: the 11 and 12
    scalars are made dimensionless with a1, the 21 and 22 scalars with a2, as in resistance_exact.h
-   (J&O's parity rule X_{3-a,3-b}(lambda) = (-1)^p X_ab(1/lambda), p = 1 for B and G, 0 otherwise).
+   (J&O's parity rule, resistance_scalars.h).
 
    The exact mobility scalars (x^a ... z^m of Townsend's / Wilson's tables, normalisation of
    ../shared/reference/two_sphere_exact/SOURCE.md) belong to Kim & Karrila's mixed problem
@@ -53,9 +53,11 @@
 #ifndef FCM_PAIR_TENSORS_H
 #define FCM_PAIR_TENSORS_H
 
-#include "resistance_exact.h"
+#include "resistance_scalars.h"
 
 #include <Eigen/Core>
+
+#include <array>
 
 namespace fcm {
 
@@ -74,15 +76,24 @@ struct MobilityScalars {
   double xa, ya, yb, xc, yc, xg, yg, yh, xm, ym, zm;
 };
 
+// Their members in the order of kResistanceFields (resistance_scalars.h), whose parity they share.
+inline constexpr std::array<double MobilityScalars::*, 11> kMobilityFields = {
+    &MobilityScalars::xa, &MobilityScalars::ya, &MobilityScalars::yb, &MobilityScalars::xc,
+    &MobilityScalars::yc, &MobilityScalars::xg, &MobilityScalars::yg, &MobilityScalars::yh,
+    &MobilityScalars::xm, &MobilityScalars::ym, &MobilityScalars::zm};
+
 // All four blocks: m11, m12 made dimensionless with a1; m21, m22 with a2.
 struct PairMobility {
   MobilityScalars m11, m12, m21, m22;
 };
 
-// The scalars of the pair seen from the other sphere: B and G (odd in d) change sign. The 21 block is
-// with_parity(12 block at 1/lambda), the 22 block with_parity(11 block at 1/lambda).
-ResistanceScalars with_parity(const ResistanceScalars &s);
-MobilityScalars with_parity(const MobilityScalars &s);
+// The mobility scalars of the pair seen from the other sphere, by the parity rule of the resistance
+// scalars (with_parity in resistance_scalars.h).
+inline MobilityScalars with_parity(MobilityScalars s)
+{
+  for (int f = 0; f < 11; f++) s.*kMobilityFields[f] *= kResistanceFields[f].parity;
+  return s;
+}
 
 // Equal spheres (lambda = 1): s21 = with_parity(s12), s22 = with_parity(s11).
 PairResistance equal_sphere_pair(const ResistanceScalars &s11, const ResistanceScalars &s12);

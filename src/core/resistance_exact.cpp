@@ -277,11 +277,9 @@ namespace {
 
   // parity11: the 11 series has even (0) or odd (1) powers of 1/s', the 12 series the others.
   // sign12: the K&K 12 scalar is sign12 times its series (reference 2.1, converted as in 1.0).
-  // parity_sign: (-1)^p of the parity rule.
   struct Kind {
     int parity11;
     double sign12;
-    double parity_sign;
     Singular (*h11)(double);
     Singular (*h12)(double);
   };
@@ -374,26 +372,20 @@ namespace {
     return {0.0, 0.0, -3 * (l * l + l * cube(l)) / (10 * cube(1 + l))};
   }
 
-  // In the order of ResistanceScalars: XA YA YB XC YC XG YG YH XM YM ZM.
+  // In the order of kResistanceFields.
   constexpr std::array<Kind, 11> kKinds = {{
-      {0, -1.0, 1.0, xa, xa},
-      {0, -1.0, 1.0, ya, ya},
-      {1, -1.0, -1.0, yb, yb},
-      {0, -1.0, 1.0, xc, xc},
-      {0, 1.0, 1.0, yc11, yc12},
-      {1, -1.0, -1.0, xg, xg},
-      {1, -1.0, -1.0, yg, yg},
-      {0, 1.0, 1.0, yh11, yh12},
-      {0, 1.0, 1.0, xm11, xm12},
-      {0, 1.0, 1.0, ym11, ym12},
-      {0, -1.0, 1.0, zm, zm},
+      {0, -1.0, xa, xa},
+      {0, -1.0, ya, ya},
+      {1, -1.0, yb, yb},
+      {0, -1.0, xc, xc},
+      {0, 1.0, yc11, yc12},
+      {1, -1.0, xg, xg},
+      {1, -1.0, yg, yg},
+      {0, 1.0, yh11, yh12},
+      {0, 1.0, xm11, xm12},
+      {0, 1.0, ym11, ym12},
+      {0, -1.0, zm, zm},
   }};
-
-  constexpr std::array<double ResistanceScalars::*, 11> kFields = {
-      &ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB,
-      &ResistanceScalars::XC, &ResistanceScalars::YC, &ResistanceScalars::XG,
-      &ResistanceScalars::YG, &ResistanceScalars::YH, &ResistanceScalars::XM,
-      &ResistanceScalars::YM, &ResistanceScalars::ZM};
 
   // Taylor coefficient of x^m in the closed-form singular part (reference 1.4): with x = 2/s' and
   // s1 = 1 - x^2, even: h1/s1 - h2 ln s1 - h3 s1 ln s1; odd: h1 x/s1 + h2 L + h3 (s1 L + 2x),
@@ -484,13 +476,14 @@ ExactResistance::ExactResistance(double lambda) : lambda_(lambda)
   blocks_[2] = swapped[1];
   blocks_[3] = swapped[0];
   for (int b = 2; b < 4; ++b)
-    for (std::size_t i = 0; i < kKinds.size(); ++i) blocks_[b][i].sign *= kKinds[i].parity_sign;
+    for (std::size_t i = 0; i < kKinds.size(); ++i)
+      blocks_[b][i].sign *= kResistanceFields[i].parity;
   std::size_t rows = 0;
   for (const Block &block : blocks_)
     for (const Scalar &f : block) rows = std::max(rows, f.residual.size() + 1);
   series_.assign(rows, std::array<double, kLanes>{});
   for (int b = 0; b < 4; ++b)
-    for (std::size_t i = 0; i < kFields.size(); ++i) {
+    for (std::size_t i = 0; i < kKinds.size(); ++i) {
       const Scalar &f = blocks_[b][i];
       const std::size_t k = 11 * b + i;
       for (std::size_t m = 0; m < f.residual.size(); ++m) series_[m][k] = f.residual[m];
@@ -510,11 +503,9 @@ PairResistance ExactResistance::evaluate(double xi) const
     throw std::invalid_argument("ExactResistance: gap xi = 2h/(a1+a2) = " + to_string(xi) +
                                 " must be finite and > 0");
   PairResistance out;
-  ResistanceScalars *blocks[4] = {&out.s11, &out.s12, &out.s21, &out.s22};
   if (xi < near_limit_) {
     for (int b = 0; b < 4; ++b)
-      for (std::size_t i = 0; i < kFields.size(); ++i)
-        blocks[b]->*kFields[i] = blocks_[b][i].near_field(xi);
+      for (int i = 0; i < 11; ++i) resistance_scalar(out, b, i) = blocks_[b][i].near_field(xi);
     return out;
   }
   const double s = 2.0 + xi, x = 2.0 / s, x2 = x * x;
@@ -526,13 +517,13 @@ PairResistance ExactResistance::evaluate(double xi) const
   for (auto row = series_.rbegin(); row != series_.rend(); ++row)
     for (int k = 0; k < kLanes; ++k) sum[k] = sum[k] * x2 + (*row)[k];
   for (int b = 0; b < 4; ++b)
-    for (std::size_t i = 0; i < kFields.size(); ++i) {
+    for (int i = 0; i < 11; ++i) {
       const Scalar &f = blocks_[b][i];
       const double series = sum[11 * b + i];
       const double value = f.parity == 0
           ? f.h1 / s1 - f.h2 * ln_s1 - f.h3 * s1 * ln_s1 + series
           : f.h1 * x / s1 + f.h2 * big_l + f.h3 * (s1 * big_l + 2.0 * x) + x * series;
-      blocks[b]->*kFields[i] = f.sign * value;
+      resistance_scalar(out, b, i) = f.sign * value;
     }
   return out;
 }

@@ -28,20 +28,12 @@
 #ifndef FCM_RESISTANCE_EXACT_H
 #define FCM_RESISTANCE_EXACT_H
 
+#include "resistance_scalars.h"
+
 #include <array>
 #include <vector>
 
 namespace fcm {
-
-// The scalars of one block (alpha, beta) of the two-sphere resistance matrix.
-struct ResistanceScalars {
-  double XA, YA, YB, XC, YC, XG, YG, YH, XM, YM, ZM;
-};
-
-// All four blocks: s11, s12 normalised with a1; s21, s22 with a2 (see the top of this file).
-struct PairResistance {
-  ResistanceScalars s11, s12, s21, s22;
-};
 
 class ExactResistance {
  public:

@@ -7,6 +7,7 @@
 // far-field pair in pure strain as independent sign checks.
 
 #include "pair_tensors.h"
+#include "resistance_exact.h"
 #include "traceless_basis.h"
 
 #include <Eigen/Dense>
@@ -163,7 +164,6 @@ TEST(PairTensors, ExactMobilityInverseIsExactResistance)
 {
   const Table *mob = mobility_table(), *res = resistance_table();
   if (!mob || !res) GTEST_SKIP() << "reference data absent: " << reference_dir();
-  const char *names[11] = {"XA", "YA", "YB", "XC", "YC", "XG", "YG", "YH", "XM", "YM", "ZM"};
   for (double lambda : {0.1, 1.0, 10.0}) {
     const double a1 = 0.7, a2 = a1 * lambda, mu = 1.3;
     const double d[3] = {0.3, -0.5, 0.81};
@@ -195,7 +195,8 @@ TEST(PairTensors, ExactMobilityInverseIsExactResistance)
     for (int range = 0; range < 2; range++) {
       std::printf("[ key ] lambda %-4g s' %s: max |inv(M) - R|_ij / sqrt(R_ii R_jj) = %.2e; per scalar:",
                   lambda, range ? ">= 2.1" : "<  2.1", worst[range]);
-      for (int f = 0; f < 11; f++) std::printf(" %s %.0e", names[f], worst_scalar[range][f]);
+      for (int f = 0; f < 11; f++)
+        std::printf(" %s %.0e", fcm::kResistanceFields[f].name, worst_scalar[range][f]);
       std::printf("\n");
     }
     // The tables print 9 significant digits: 1e-8 is their precision, reached for s' >= 2.1. Below,
@@ -203,8 +204,9 @@ TEST(PairTensors, ExactMobilityInverseIsExactResistance)
     EXPECT_LT(worst[1], 1e-7) << "lambda " << lambda;
     EXPECT_LT(worst[0], lambda == 1.0 ? 1e-7 : 5e-6) << "lambda " << lambda;
     for (int f = 0; f < 11; f++) {
-      EXPECT_LT(worst_scalar[1][f], 1e-6) << names[f] << " lambda " << lambda;
-      EXPECT_LT(worst_scalar[0][f], lambda == 1.0 ? 2e-7 : 2e-5) << names[f] << " lambda " << lambda;
+      EXPECT_LT(worst_scalar[1][f], 1e-6) << fcm::kResistanceFields[f].name << " lambda " << lambda;
+      EXPECT_LT(worst_scalar[0][f], lambda == 1.0 ? 2e-7 : 2e-5)
+          << fcm::kResistanceFields[f].name << " lambda " << lambda;
     }
   }
 }

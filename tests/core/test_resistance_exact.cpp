@@ -26,13 +26,8 @@ namespace {
 using fcm::ExactResistance;
 using fcm::ResistanceScalars;
 
-// In the column order of the data file (and of ResistanceScalars).
-constexpr std::array<double ResistanceScalars::*, 11> kFields = {
-    &ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB, &ResistanceScalars::XC,
-    &ResistanceScalars::YC, &ResistanceScalars::XG, &ResistanceScalars::YG, &ResistanceScalars::YH,
-    &ResistanceScalars::XM, &ResistanceScalars::YM, &ResistanceScalars::ZM};
-constexpr std::array<const char *, 11> kNames = {"XA", "YA", "YB", "XC", "YC", "XG",
-                                                 "YG", "YH", "XM", "YM", "ZM"};
+// In the column order of the data file.
+constexpr const auto &kFields = fcm::kResistanceFields;
 
 std::string reference_file()
 {
@@ -92,7 +87,8 @@ class ErrorTable {
     double worst = 0.0;
     for (std::size_t f = 0; f < 11; ++f) {
       const double floor = 0.01 * scale_[{r.lambda, r.gamma}][f];
-      const double e = std::fabs(ours.*kFields[f] - r.v[f]) / std::max(std::fabs(r.v[f]), floor);
+      const double e =
+          std::fabs(ours.*kFields[f].member - r.v[f]) / std::max(std::fabs(r.v[f]), floor);
       double &slot = max_[{r.lambda, r.gamma, range}][f];
       slot = std::max(slot, e);
       worst = std::max(worst, e);
@@ -106,7 +102,8 @@ class ErrorTable {
       const auto &key = entry.first;
       std::printf("  lambda %-5g %s %-14s", std::get<0>(key), std::get<1>(key) ? "12" : "11",
                   range_names[std::get<2>(key)].c_str());
-      for (std::size_t f = 0; f < 11; ++f) std::printf(" %s %.1e", kNames[f], entry.second[f]);
+      for (std::size_t f = 0; f < 11; ++f)
+        std::printf(" %s %.1e", kFields[f].name, entry.second[f]);
       std::printf("\n");
     }
   }
@@ -189,11 +186,12 @@ TEST(ExactResistance, ParityRule)
     for (double xi : {1e-9, 1e-4, 0.01, 0.3, 2.0}) {
       const fcm::PairResistance p = direct.evaluate(xi), q = swapped.evaluate(xi);
       for (std::size_t f = 0; f < 11; ++f) {
-        const double sign = (kNames[f] == std::string("YB") || kNames[f][1] == 'G') ? -1.0 : 1.0;
-        EXPECT_EQ(p.s22.*kFields[f], sign * (q.s11.*kFields[f]))
-            << kNames[f] << " lambda " << lambda;
-        EXPECT_EQ(p.s21.*kFields[f], sign * (q.s12.*kFields[f]))
-            << kNames[f] << " lambda " << lambda;
+        const double sign =
+            (kFields[f].name == std::string("YB") || kFields[f].name[1] == 'G') ? -1.0 : 1.0;
+        EXPECT_EQ(p.s22.*kFields[f].member, sign * (q.s11.*kFields[f].member))
+            << kFields[f].name << " lambda " << lambda;
+        EXPECT_EQ(p.s21.*kFields[f].member, sign * (q.s12.*kFields[f].member))
+            << kFields[f].name << " lambda " << lambda;
       }
     }
   }
@@ -323,9 +321,10 @@ TEST(ExactResistance, FarFieldExpansionsOfEqualSpheres)
   // and at infinite separation the isolated sphere: 1 on the diagonal of A, C, M, 0 elsewhere
   const fcm::PairResistance far = exact.evaluate(1e300);
   for (std::size_t f = 0; f < 11; ++f) {
-    const bool diagonal = kNames[f][1] == 'A' || kNames[f][1] == 'C' || kNames[f][1] == 'M';
-    EXPECT_NEAR(far.s11.*kFields[f], diagonal ? 1.0 : 0.0, 1e-15) << kNames[f];
-    EXPECT_NEAR(far.s12.*kFields[f], 0.0, 1e-15) << kNames[f];
+    const bool diagonal = kFields[f].name[1] == 'A' || kFields[f].name[1] == 'C' ||
+        kFields[f].name[1] == 'M';
+    EXPECT_NEAR(far.s11.*kFields[f].member, diagonal ? 1.0 : 0.0, 1e-15) << kFields[f].name;
+    EXPECT_NEAR(far.s12.*kFields[f].member, 0.0, 1e-15) << kFields[f].name;
   }
 }
 
@@ -338,9 +337,10 @@ TEST(ExactResistance, ContinuousAtNearFieldLimit)
     const fcm::PairResistance below = exact.evaluate(xi * (1 - 1e-12)), above = exact.evaluate(xi);
     for (int gamma = 0; gamma < 2; ++gamma)
       for (std::size_t f = 0; f < 11; ++f) {
-        const double a = block(above, gamma).*kFields[f], b = block(below, gamma).*kFields[f];
+        const double a = block(above, gamma).*kFields[f].member,
+                     b = block(below, gamma).*kFields[f].member;
         EXPECT_NEAR(a, b, 2e-6 * std::max(std::fabs(a), 0.1))
-            << kNames[f] << gamma << " lambda " << lambda;
+            << kFields[f].name << gamma << " lambda " << lambda;
       }
   }
 }
