@@ -15,7 +15,7 @@ add_executable(test_core
   core/test_resistance_exact.cpp
   core/test_solve_plan.cpp
 )
-target_link_libraries(test_core PRIVATE fcmcore GTest::gtest)
+target_link_libraries(test_core PRIVATE fcmcore fcmunbounded GTest::gtest)
 target_compile_definitions(test_core PRIVATE FCM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 30 PROPERTIES LABELS core)
 # the distributed grid: every core test also runs on 2 and 3 ranks, each comparing against a serial solve

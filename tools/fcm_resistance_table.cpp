@@ -12,6 +12,8 @@
 // fit's sampling, inferred); the default fits the range the lubrication cutoff r < 2.8 a uses.
 
 #include "fcm_resistance_table.h"
+#include "fcm_resistance_fit.h"
+#include "parse_number.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -30,19 +32,6 @@ void usage()
   std::fprintf(stderr, "usage: fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E]\n");
 }
 
-double number(const std::string &s, const char *what)
-{
-  size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception &) {
-    used = 0;
-  }
-  if (used != s.size()) throw std::invalid_argument(std::string(what) + ": '" + s + "' is not a number");
-  return v;
-}
-
 }    // namespace
 
 int main(int argc, char **argv)
@@ -58,11 +47,11 @@ int main(int argc, char **argv)
         usage();
         return 0;
       } else if (a == "--samples" && i + 1 < argc) {
-        samples = static_cast<int>(number(argv[++i], "--samples"));
+        samples = static_cast<int>(fcm::parse_number(argv[++i], "--samples"));
       } else if (a == "--eps-max" && i + 1 < argc) {
-        eps_max = number(argv[++i], "--eps-max");
+        eps_max = fcm::parse_number(argv[++i], "--eps-max");
       } else if (positional == 0) {
-        lambda = number(a, "LAMBDA"), positional++;
+        lambda = fcm::parse_number(a, "LAMBDA"), positional++;
       } else if (positional == 1) {
         output = a, positional++;
       } else {

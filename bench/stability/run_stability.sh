@@ -12,8 +12,8 @@
 #          Euler and AB4 (core, unbounded fluid) and a LAMMPS subset
 #   plot   figures doc/stability/*.png and doc/stability/tables.md from the tables
 #
-# Needs build/lmp, build/tools/fcm_resistance_table and build/src/core/libfcmcore.a (tools/setup.sh),
-# mpicxx, Eigen and /usr/bin/python3 with numpy and matplotlib. At most FCM_STAB_JOBS (default 2)
+# Needs build/lmp, build/tools/fcm_resistance_table, build/src/core/libfcmunbounded.a and libfcmcore.a
+# (tools/setup.sh), mpicxx, Eigen and /usr/bin/python3 with numpy and matplotlib. At most FCM_STAB_JOBS (default 2)
 # processes at a time; about 15 minutes of CPU on the reference machine (2-core Zen 4).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -36,7 +36,8 @@ export here root work lmp
 # the core helper (references and unbounded-fluid pair runs), compiled against the built core
 eigen=$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
 mpicxx -O2 -march=native -std=c++17 -DNDEBUG -I"$root/src/core" $eigen "$here/stability_core.cpp" \
-  "$root/build/src/core/libfcmcore.a" -lfftw3_mpi -lfftw3 -o "$work/stability_core"
+  "$root/build/src/core/libfcmunbounded.a" "$root/build/src/core/libfcmcore.a" -lfftw3_mpi -lfftw3 \
+  -o "$work/stability_core"
 core="$work/stability_core"
 export core
 

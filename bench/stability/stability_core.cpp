@@ -1,6 +1,6 @@
 // Stability report helper (doc/stability.md): references and unbounded-fluid runs from the numerics core,
 // beside the LAMMPS runs of bench/stability/run_stability.sh. Compiled by that script against
-// build/src/core/libfcmcore.a (nothing under build/ is rebuilt).
+// build/src/core/libfcmunbounded.a and libfcmcore.a (nothing under build/ is rebuilt).
 //
 //   stability_core squeeze TABLE LAMBDA EPS...
 //       two spheres a1 = 1, a2 = LAMBDA pushed together by equal and opposite forces F = 1 along the line

@@ -4,13 +4,11 @@ add_library(fcmcore STATIC
   contact_exponential.cpp
   envelope_spreader.cpp
   fcm_options.cpp
-  fcm_pair_mobility.cpp
   fcm_resistance_table.cpp
   lubrication_model.cpp
   lubrication_solver.cpp
   mobility.cpp
   pair_tensors.cpp
-  pair_trajectory.cpp
   periodic_box.cpp
   solve_plan.cpp
   resistance_exact.cpp
@@ -25,3 +23,14 @@ target_compile_options(fcmcore PRIVATE -Wall -Wextra)
 if(FCM_NATIVE)
   target_compile_options(fcmcore PUBLIC -march=native)
 endif()
+
+# Unbounded-fluid computations that no run needs: the closed-form FCM pair mobility, the generator of
+# the FCM resistance tables (tools/fcm_resistance_table) and spheres in a linear flow (the seed's
+# few-body results). Kept off the plugin's link path.
+add_library(fcmunbounded STATIC
+  fcm_pair_mobility.cpp
+  fcm_resistance_fit.cpp
+  pair_trajectory.cpp
+)
+target_link_libraries(fcmunbounded PUBLIC fcmcore)
+target_compile_options(fcmunbounded PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 /* FCM two-sphere resistance functions as polynomials in the gap (Yeo & Maxey 2010, section 3.1, eq. 45,
-   Tables 1 and 3): the file format, its parser and writer, and the generator that computes them from
-   the closed-form FCM pair mobility (fcm_pair_mobility.h), for any size ratio.
+   Tables 1 and 3): the file format, its parser and writer, and the lookup of one pair's functions at
+   run time. The generator that computes them from the closed-form FCM pair mobility is
+   fcm_resistance_fit.h, apart from the run-time code.
 
    File (LAMMPS potential-file layout, e.g. potentials/fcm_resistance_equal.table): '#' starts a
    comment (the first line carries DATE: and UNITS:), blank lines are skipped, and each other line is
@@ -23,7 +24,7 @@
 #ifndef FCM_FCM_RESISTANCE_TABLE_H
 #define FCM_FCM_RESISTANCE_TABLE_H
 
-#include "pair_tensors.h"
+#include "resistance_scalars.h"
 
 #include <array>
 #include <iosfwd>
@@ -52,6 +53,9 @@ std::vector<std::string> fcm_resistance_names(const std::string &block_a = "11",
 // Throws std::invalid_argument for a name that is not X/Y/Z + 11/12/21/22 + A/B/C/G/H/M.
 double kim_karrila_factor(const std::string &name);
 
+// The Kim & Karrila scalar of p that function `name` tabulates (same exceptions).
+double kim_karrila_scalar(const PairResistance &p, const std::string &name);
+
 // The 44 functions of a pair at one lambda, looked up once (FcmResistanceTable::pair_functions), so that
 // evaluating them is 44 quartics: the lubrication corrections of every pair and step use this.
 class FcmPairFunctions {
@@ -61,7 +65,7 @@ class FcmPairFunctions {
 
  private:
   friend class FcmResistanceTable;
-  std::array<ResistancePolynomial, 44> functions_{};    // block-major, ResistanceScalars order
+  std::array<ResistancePolynomial, 44> functions_{};    // 11 block + field (resistance_scalars.h)
   std::array<double, 44> factor_{};    // table -> Kim & Karrila, times the parity rule's sign
 };
 
@@ -101,26 +105,6 @@ class FcmResistanceTable {
  private:
   std::vector<ResistancePolynomial> functions_;
 };
-
-// The FCM resistance scalars of spheres a1 = 1, a2 = lambda at gap eps (Kim & Karrila normalisation):
-// project_resistance(inverse(fcm_pair_mobility)). residual: that of the projection (pair_tensors.h).
-PairResistance fcm_pair_resistance(double lambda, double eps, double *residual = nullptr);
-
-// The generator: the FCM resistance at `samples` gaps eps_k = eps_max k / samples (k = 1 ... samples),
-// in the table's normalisation, and the least-squares fit of eq. 45 to each function. The 22 functions
-// of the 11 and 12 blocks for lambda = 1, all 44 otherwise. samples = 200, eps_max = 1 reproduces the
-// paper's Tables 1 and 3 to their printed digits (bar three misprints, see the potentials file): the
-// default range (0, 0.8] gives other coefficients (C2-C4 by up to 0.6) for functions that agree with the
-// tables to 2e-3 on [0, 0.8], and with FCM to 1.5e-3 where the paper's quartics are off by 3.8e-3.
-struct FcmResistanceFit {
-  double lambda = 1.0;
-  std::vector<double> eps;
-  std::vector<ResistancePolynomial> functions;
-  std::vector<std::vector<double>> values;    // values[f][k]: function f at eps[k]
-  std::vector<double> max_residual;           // max_k |fit - value| of function f
-  double max_projection_residual = 0.0;       // worst residual of the projections
-};
-FcmResistanceFit fit_fcm_resistance(double lambda, int samples = 160, double eps_max = 0.8);
 
 }    // namespace fcm
 

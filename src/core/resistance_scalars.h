@@ -10,6 +10,7 @@
 #define FCM_RESISTANCE_SCALARS_H
 
 #include <array>
+#include <string_view>
 
 namespace fcm {
 
@@ -43,6 +44,14 @@ inline constexpr std::array<ResistanceField, 11> kResistanceFields = {{
     {"YM", &ResistanceScalars::YM, 1.0},
     {"ZM", &ResistanceScalars::ZM, 1.0},
 }};
+
+// The index in kResistanceFields of the scalar named `name` ("XA" ... "ZM"), or -1.
+constexpr int resistance_field_index(std::string_view name)
+{
+  for (int f = 0; f < 11; f++)
+    if (name == kResistanceFields[f].name) return f;
+  return -1;
+}
 
 struct ResistanceBlock {
   const char *name;    // "11" ... "22"

@@ -4,6 +4,7 @@
 // normalisation inferred from the numbers; unequal spheres through the 21/22 functions and through the
 // parity rule; parser errors.
 
+#include "fcm_resistance_fit.h"
 #include "fcm_resistance_table.h"
 
 #include <gtest/gtest.h>
@@ -21,29 +22,7 @@ namespace {
 
 const std::string kPaperTable = FCM_SOURCE_DIR "/potentials/fcm_resistance_equal.table";
 
-const fcm::ResistanceScalars &block(const fcm::PairResistance &p, const std::string &name)
-{
-  const std::string b = name.substr(1, 2);
-  return b == "11" ? p.s11 : b == "12" ? p.s12 : b == "21" ? p.s21 : p.s22;
-}
-
-// the Kim & Karrila scalar a table name refers to
-double scalar(const fcm::PairResistance &p, const std::string &name)
-{
-  const fcm::ResistanceScalars &s = block(p, name);
-  const std::string f = std::string(1, name[0]) + name[3];
-  if (f == "XA") return s.XA;
-  if (f == "YA") return s.YA;
-  if (f == "YB") return s.YB;
-  if (f == "XC") return s.XC;
-  if (f == "YC") return s.YC;
-  if (f == "XG") return s.XG;
-  if (f == "YG") return s.YG;
-  if (f == "YH") return s.YH;
-  if (f == "XM") return s.XM;
-  if (f == "YM") return s.YM;
-  return s.ZM;
-}
+using fcm::kim_karrila_scalar;
 
 double max_difference_on_range(const fcm::ResistancePolynomial &a, const fcm::ResistancePolynomial &b)
 {
@@ -82,7 +61,8 @@ TEST(FcmResistanceTable, PaperNormalisationFromTheNumbers)
   const auto t = fcm::FcmResistanceTable::read(kPaperTable);
   for (double eps : {0.0, 0.2, 0.5})
     for (const auto &name : fcm::fcm_resistance_names()) {
-      const double kk = scalar(fcm::fcm_pair_resistance(1.0, eps), name), paper = t.evaluate(name, eps);
+      const double kk = kim_karrila_scalar(fcm::fcm_pair_resistance(1.0, eps), name),
+                   paper = t.evaluate(name, eps);
       const double factor = fcm::kim_karrila_factor(name);
       const double tol = 3e-3 + 2e-3 * std::fabs(kk);
       EXPECT_NEAR(paper * factor, kk, tol) << name << " eps " << eps;
@@ -119,8 +99,9 @@ TEST(FcmResistanceTable, GeneratedLambdaOneMatchesTables1And3)
     ASSERT_EQ(ours.name, table.name);
     const double d_fit = max_difference_on_range(ours, table);
     const double d_wide = max_difference_on_range(ours_wide, table);
-    double d_fcm = std::fabs(scalar(fcm::fcm_pair_resistance(1.0, 0.0), ours.name) /
-                             fcm::kim_karrila_factor(ours.name) - table(0.0));
+    double d_fcm = std::fabs(kim_karrila_scalar(fcm::fcm_pair_resistance(1.0, 0.0), ours.name) /
+                                 fcm::kim_karrila_factor(ours.name) -
+                             table(0.0));
     for (size_t k = 0; k < fit.eps.size(); k++)
       d_fcm = std::max(d_fcm, std::fabs(fit.values[f][k] - table(fit.eps[k])));
     std::printf("[ table ] %s %.1e | %.1e | %.1e | %+.4f %+.4f %+.4f %+.4f %+.4f | %.1e %+.4f %+.4f %+.4f %+.4f %+.4f\n",
@@ -172,7 +153,8 @@ TEST(FcmResistanceTable, KimKarrilaPairFromTheTables)
     const fcm::PairResistance ours = fcm::fcm_pair_resistance(1.0, eps), table = paper.kim_karrila_pair(eps);
     for (const std::string b : {"11", "12", "21", "22"})
       for (const auto &name : fcm::fcm_resistance_names(b, b))
-        EXPECT_NEAR(scalar(table, name), scalar(ours, name), 3e-3) << name << " eps " << eps;
+        EXPECT_NEAR(kim_karrila_scalar(table, name), kim_karrila_scalar(ours, name), 3e-3)
+            << name << " eps " << eps;
   }
 }
 
@@ -204,9 +186,12 @@ TEST(FcmResistanceTable, UnequalSpheres)
     for (const std::string blk : {"11", "12", "21", "22"})
       for (const auto &name : fcm::fcm_resistance_names(blk, blk)) {
         const double tol = 1.5 * worst_fit + 1e-9;
-        EXPECT_NEAR(scalar(a, name), scalar(direct, name), tol) << name << " eps " << eps;
-        EXPECT_NEAR(scalar(b, name), scalar(direct, name), tol) << name << " eps " << eps;
-        EXPECT_NEAR(scalar(c, name), scalar(direct, name), tol) << name << " eps " << eps << " mirrored";
+        EXPECT_NEAR(kim_karrila_scalar(a, name), kim_karrila_scalar(direct, name), tol)
+            << name << " eps " << eps;
+        EXPECT_NEAR(kim_karrila_scalar(b, name), kim_karrila_scalar(direct, name), tol)
+            << name << " eps " << eps;
+        EXPECT_NEAR(kim_karrila_scalar(c, name), kim_karrila_scalar(direct, name), tol)
+            << name << " eps " << eps << " mirrored";
       }
   }
   // ratios written with 6 digits still match; a ratio the table lacks both ways is named
