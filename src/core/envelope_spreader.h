@@ -64,7 +64,6 @@ class EnvelopeSpreader {
   // out (+)= this slab's share of the envelope integrals; out must be zeroed by the caller.
   void integrate(const GridSlab &grid, const Averages &out) const;
 
-  double truncation() const { return truncation_; }
   // grid points the (monopole) stencil touches at most, for cost estimates and the set-up log
   int stencil_points() const { return max_points_; }
 

@@ -149,16 +149,6 @@ namespace {
 
 }    // namespace
 
-PairResistance equal_sphere_pair(const ResistanceScalars &s11, const ResistanceScalars &s12)
-{
-  return {s11, s12, with_parity(s12), with_parity(s11)};
-}
-
-PairMobility equal_sphere_pair(const MobilityScalars &m11, const MobilityScalars &m12)
-{
-  return {m11, m12, with_parity(m12), with_parity(m11)};
-}
-
 // The blocks of sphere pair (alpha, beta) with the reciprocal ones they imply: translation from
 // translation (tt), rotation from translation (rt) and from rotation (rr), strain rows from translation
 // (st) and rotation (sr), strain from strain (ss); the transposes fill the columns of the strain and

@@ -65,7 +65,6 @@ namespace fcm {
 // traceless basis.
 using PairMatrix = Eigen::Matrix<double, 22, 22>;
 
-constexpr int PAIR_DOF = 22;
 // First index of sphere s's (0 or 1) force/velocity, torque/rotation and stresslet/strain entries.
 constexpr int pair_index_force(int s) { return 11 * s; }
 constexpr int pair_index_torque(int s) { return 11 * s + 3; }
@@ -94,10 +93,6 @@ inline MobilityScalars with_parity(MobilityScalars s)
   for (int f = 0; f < 11; f++) s.*kMobilityFields[f] *= kResistanceFields[f].parity;
   return s;
 }
-
-// Equal spheres (lambda = 1): s21 = with_parity(s12), s22 = with_parity(s11).
-PairResistance equal_sphere_pair(const ResistanceScalars &s11, const ResistanceScalars &s12);
-PairMobility equal_sphere_pair(const MobilityScalars &m11, const MobilityScalars &m12);
 
 /* All functions below: radii a1, a2 > 0, viscosity mu > 0, d any finite non-zero vector from sphere 1
    towards sphere 2 (it is normalised). They throw std::invalid_argument otherwise. */

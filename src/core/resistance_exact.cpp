@@ -463,7 +463,7 @@ std::array<ExactResistance::Block, 2> ExactResistance::blocks_for(double lambda)
   return out;
 }
 
-ExactResistance::ExactResistance(double lambda) : lambda_(lambda)
+ExactResistance::ExactResistance(double lambda)
 {
   if (!std::isfinite(lambda) || !(lambda >= 1.0 / kMaxSizeRatio) || !(lambda <= kMaxSizeRatio))
     throw std::invalid_argument("ExactResistance: size ratio lambda = a2/a1 = " +

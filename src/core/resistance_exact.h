@@ -49,7 +49,6 @@ class ExactResistance {
   // xi = 2 h / (a1 + a2). Throws std::invalid_argument unless xi is finite and > 0.
   PairResistance evaluate(double xi) const;
 
-  double lambda() const { return lambda_; }
   // Gaps below this use the near-field forms, whose O(xi) residual is there below 1e-6 (relative).
   double near_field_limit() const { return near_limit_; }
 
@@ -70,7 +69,7 @@ class ExactResistance {
 
   static std::array<Block, 2> blocks_for(double lambda);    // the 11 and 12 blocks
 
-  double lambda_, near_limit_;
+  double near_limit_;
   std::array<Block, 4> blocks_;    // 11, 12, 21, 22
   // The 44 series side by side, summed together by one Horner recurrence in x^2 (independent
   // chains the vector units run at once): series_[m][k] is the coefficient of x^(2m) of scalar k

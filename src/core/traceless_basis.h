@@ -16,8 +16,6 @@
 
 namespace fcm {
 
-constexpr int STRESSLET_DOF = 5;
-
 // Coefficients of the symmetric traceless part of t (row-major 3x3).
 inline void tensor_to_basis(const double t[9], double c[5])
 {
