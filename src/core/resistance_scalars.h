@@ -84,7 +84,8 @@ inline ResistanceScalars with_parity(ResistanceScalars s)
   return s;
 }
 
-// a - b scalar by scalar (the tensor forms are linear in the scalars).
+// a - b scalar by scalar: the tensor forms are linear in the scalars, so R_exact - R_FCM (eq. 44) is
+// assembled once, from the difference.
 inline PairResistance difference(PairResistance a, const PairResistance &b)
 {
   for (int block = 0; block < 4; block++)
