@@ -4,7 +4,6 @@ add_library(fcmcore STATIC
   contact_exponential.cpp
   envelope_spreader.cpp
   fcm_options.cpp
-  fcm_pair_mobility.cpp
   fcm_resistance_table.cpp
   imposed_flow.cpp
   lubrication_model.cpp
@@ -13,7 +12,6 @@ add_library(fcmcore STATIC
   mobility.cpp
   near_pairs.cpp
   pair_tensors.cpp
-  pair_trajectory.cpp
   periodic_box.cpp
   solve_plan.cpp
   resistance_exact.cpp
@@ -29,3 +27,14 @@ target_compile_options(fcmcore PRIVATE -Wall -Wextra)
 if(FCM_NATIVE)
   target_compile_options(fcmcore PUBLIC -march=native)
 endif()
+
+# Unbounded-fluid computations that no run needs: the closed-form FCM pair mobility, the generator of
+# the FCM resistance tables (tools/fcm_resistance_table) and spheres in a linear flow (the seed's
+# few-body results). Kept off the plugin's link path.
+add_library(fcmunbounded STATIC
+  fcm_pair_mobility.cpp
+  fcm_resistance_fit.cpp
+  pair_trajectory.cpp
+)
+target_link_libraries(fcmunbounded PUBLIC fcmcore)
+target_compile_options(fcmunbounded PRIVATE -Wall -Wextra)

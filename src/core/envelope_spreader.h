@@ -24,18 +24,12 @@
 #ifndef FCM_ENVELOPE_SPREADER_H
 #define FCM_ENVELOPE_SPREADER_H
 
+#include "grid_slab.h"
 #include "periodic_box.h"
 
 #include <vector>
 
 namespace fcm {
-
-struct GridSlab {
-  int nx = 0, ny = 0, nz = 0;
-  int nx_padded = 0;
-  int z_begin = 0, z_count = 0;    // this rank's planes
-  double *data = nullptr;
-};
 
 // Particle moments in: F, T (3 per particle), S (5 per particle, traceless basis). Empty = absent.
 struct Moments {
@@ -70,7 +64,6 @@ class EnvelopeSpreader {
   // out (+)= this slab's share of the envelope integrals; out must be zeroed by the caller.
   void integrate(const GridSlab &grid, const Averages &out) const;
 
-  double truncation() const { return truncation_; }
   // grid points the (monopole) stencil touches at most, for cost estimates and the set-up log
   int stencil_points() const { return max_points_; }
 

@@ -6,6 +6,7 @@
 
 #include "pair_tensors.h"
 
+#include "tensor_symbols.h"
 #include "traceless_basis.h"
 
 #include <Eigen/Dense>
@@ -24,14 +25,6 @@ namespace {
   using M5 = Eigen::Matrix<double, 5, 5>;
   using V3 = Eigen::Vector3d;
 
-  constexpr std::array<double ResistanceScalars::*, 11> kResistanceFields = {
-      &ResistanceScalars::XA, &ResistanceScalars::YA, &ResistanceScalars::YB,
-      &ResistanceScalars::XC, &ResistanceScalars::YC, &ResistanceScalars::XG,
-      &ResistanceScalars::YG, &ResistanceScalars::YH, &ResistanceScalars::XM,
-      &ResistanceScalars::YM, &ResistanceScalars::ZM};
-  constexpr std::array<ResistanceScalars PairResistance::*, 4> kResistanceBlocks = {
-      &PairResistance::s11, &PairResistance::s12, &PairResistance::s21, &PairResistance::s22};
-
   void check_geometry(double a1, double a2, double mu, const double d[3], V3 &n)
   {
     if (!(std::isfinite(a1) && a1 > 0.0))
@@ -47,30 +40,17 @@ namespace {
     n /= len;
   }
 
-  // e_a as 3x3 tensors (traceless_basis.h)
+  // e_a of traceless_basis.h as Eigen matrices
   const std::array<M3, 5> &basis()
   {
     static const std::array<M3, 5> e = [] {
       std::array<M3, 5> out;
-      for (int a = 0; a < 5; a++) {
-        double c[5] = {0, 0, 0, 0, 0}, t[9];
-        c[a] = 1.0;
-        basis_to_tensor(c, t);
-        for (int i = 0; i < 3; i++)
-          for (int j = 0; j < 3; j++) out[a](i, j) = t[3 * i + j];
-      }
+      for (int a = 0; a < 5; a++)
+        out[a] = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+            basis_tensors()[a].data());
       return out;
     }();
     return e;
-  }
-
-  inline double delta(int i, int j)
-  {
-    return i == j ? 1.0 : 0.0;
-  }
-  inline double levi(int i, int j, int k)
-  {
-    return 0.5 * (i - j) * (j - k) * (k - i);    // +1, -1 or 0 for i, j, k in {0, 1, 2}
   }
 
   // X d d + Y (I - d d)
@@ -156,7 +136,7 @@ namespace {
 
   const ResistanceScalars &block_of(const PairResistance &r, int alpha, int beta)
   {
-    return r.*kResistanceBlocks[2 * alpha + beta];
+    return r.*kResistanceBlocks[2 * alpha + beta].member;
   }
   const MobilityScalars &block_of(const PairMobility &m, int alpha, int beta)
   {
@@ -168,34 +148,6 @@ namespace {
   constexpr std::array<int, 10> kSE = {6, 7, 8, 9, 10, 17, 18, 19, 20, 21};
 
 }    // namespace
-
-ResistanceScalars with_parity(const ResistanceScalars &s)
-{
-  ResistanceScalars o = s;
-  o.YB = -s.YB;
-  o.XG = -s.XG;
-  o.YG = -s.YG;
-  return o;
-}
-
-MobilityScalars with_parity(const MobilityScalars &s)
-{
-  MobilityScalars o = s;
-  o.yb = -s.yb;
-  o.xg = -s.xg;
-  o.yg = -s.yg;
-  return o;
-}
-
-PairResistance equal_sphere_pair(const ResistanceScalars &s11, const ResistanceScalars &s12)
-{
-  return {s11, s12, with_parity(s12), with_parity(s11)};
-}
-
-PairMobility equal_sphere_pair(const MobilityScalars &m11, const MobilityScalars &m12)
-{
-  return {m11, m12, with_parity(m12), with_parity(m11)};
-}
 
 // The blocks of sphere pair (alpha, beta) with the reciprocal ones they imply: translation from
 // translation (tt), rotation from translation (rt) and from rotation (rr), strain rows from translation
@@ -305,7 +257,7 @@ PairResistance project_resistance(const PairMatrix &R, double a1, double a2, con
   std::array<PairMatrix, 44> basis_matrices;
   for (int k = 0; k < 44; k++) {
     PairResistance unit{};
-    unit.*kResistanceBlocks[k / 11].*kResistanceFields[k % 11] = 1.0;
+    resistance_scalar(unit, k / 11, k % 11) = 1.0;
     basis_matrices[k] = assemble_resistance(unit, a1, a2, d, mu);
   }
   Eigen::Matrix<double, 44, 44> gram;
@@ -317,7 +269,7 @@ PairResistance project_resistance(const PairMatrix &R, double a1, double a2, con
   }
   const Eigen::Matrix<double, 44, 1> c = gram.ldlt().solve(rhs);
   PairResistance out{};
-  for (int k = 0; k < 44; k++) out.*kResistanceBlocks[k / 11].*kResistanceFields[k % 11] = c(k);
+  for (int k = 0; k < 44; k++) resistance_scalar(out, k / 11, k % 11) = c(k);
   if (residual) {
     const double norm = R.norm();
     const PairMatrix fit = assemble_resistance(out, a1, a2, d, mu);

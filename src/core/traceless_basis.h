@@ -12,9 +12,9 @@
 #ifndef FCM_TRACELESS_BASIS_H
 #define FCM_TRACELESS_BASIS_H
 
-namespace fcm {
+#include <array>
 
-constexpr int STRESSLET_DOF = 5;
+namespace fcm {
 
 // Coefficients of the symmetric traceless part of t (row-major 3x3).
 inline void tensor_to_basis(const double t[9], double c[5])
@@ -45,6 +45,21 @@ inline void basis_to_voigt(const double c[5], double v[6])
   double t[9];
   basis_to_tensor(c, t);
   v[0] = t[0], v[1] = t[4], v[2] = t[8], v[3] = t[1], v[4] = t[2], v[5] = t[5];
+}
+
+// e_a as row-major 3x3 tensors: basis_to_tensor of the unit coefficient vectors.
+inline const std::array<std::array<double, 9>, 5> &basis_tensors()
+{
+  static const auto e = [] {
+    std::array<std::array<double, 9>, 5> out{};
+    for (int a = 0; a < 5; a++) {
+      double c[5] = {0, 0, 0, 0, 0};
+      c[a] = 1.0;
+      basis_to_tensor(c, out[a].data());
+    }
+    return out;
+  }();
+  return e;
 }
 
 }    // namespace fcm
