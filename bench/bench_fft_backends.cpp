@@ -1,7 +1,7 @@
 // FFT backends for the FCM Stokes solve, measured side by side in one run on one grid: one forward and
 // one backward 3-D transform of all three velocity components of a cubic n^3 grid with
 //
-//   (a) fftw_mpi    FFTW's MPI interface as src/core/spectral_stokes.cpp uses it (fcm::SpectralStokes,
+//   (a) fftw_mpi    FFTW's MPI interface as src/core/far_field/spectral_stokes.cpp uses it (fcm::SpectralStokes,
 //                   PlanEffort::Measure): r2c/c2r, howmany = 3 interleaved components, in place, z-slabs,
 //                   FFTW_MPI_TRANSPOSED_OUT/IN;
 //   (b) fftw_serial plain serial FFTW r2c/c2r, howmany = 3 interleaved, in place, FFTW_MEASURE (1 rank only);

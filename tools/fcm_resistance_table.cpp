@@ -1,9 +1,9 @@
 // fcm_resistance_table: FCM two-sphere resistance functions for a size ratio lambda, in the format of
-// potentials/fcm_resistance_equal.table (src/core/fcm_resistance_table.h).
+// potentials/fcm_resistance_equal.table (src/core/near_field/fcm_resistance_table.h).
 //
 //   fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E]
 //
-// Evaluates the closed-form FCM pair mobility in an unbounded fluid (src/core/fcm_pair_mobility.h) at N
+// Evaluates the closed-form FCM pair mobility in an unbounded fluid (src/core/unbounded/fcm_pair_mobility.h) at N
 // gaps eps in (0, E] (default 160 gaps, E = 0.8), inverts it, projects the resistance matrix onto Kim &
 // Karrila's tensor forms, converts to the table's normalisation (Yeo & Maxey's), fits eq. 45 by least
 // squares and writes the table (to OUTPUT, default standard output); the fit's residuals go to standard

@@ -35,7 +35,7 @@ export here root work lmp
 
 # the core helper (references and unbounded-fluid pair runs), compiled against the built core
 eigen=$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
-mpicxx -O2 -march=native -std=c++17 -DNDEBUG -I"$root/src/core" $eigen "$here/stability_core.cpp" \
+mpicxx -O2 -march=native -std=c++17 -DNDEBUG $(for d in geometry far_field near_field contact suspension unbounded; do echo -I"$root/src/core/$d"; done) $eigen "$here/stability_core.cpp" \
   "$root/build/src/core/libfcmunbounded.a" "$root/build/src/core/libfcmcore.a" -lfftw3_mpi -lfftw3 \
   -o "$work/stability_core"
 core="$work/stability_core"

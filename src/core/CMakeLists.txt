@@ -1,25 +1,33 @@
-# The numerics core: namespace fcm, no LAMMPS header.
+# The numerics core: namespace fcm, no LAMMPS header. One folder per half of the method and its laws:
+#   geometry/    the periodic cell, the traceless basis, tensor symbols
+#   far_field/   the FCM mobility: envelopes, spreading, the spectral Stokes solve (eq. 1-31)
+#   near_field/  two-sphere resistances, the FCM tables, R^L of a pair, the near pairs (eq. 39-45)
+#   contact/     the contact laws (eq. 70, 76)
+#   suspension/  one step's solve: imposed flow, the PCGs (eq. 33, 43-61), the plan, the warm start
+#   unbounded/   reference solutions in an unbounded fluid and the table generator (off the plugin)
+set(core_folders geometry far_field near_field contact suspension)
 add_library(fcmcore STATIC
-  contact_dance.cpp
-  contact_exponential.cpp
-  envelope_spreader.cpp
-  fcm_options.cpp
-  fcm_resistance_table.cpp
-  imposed_flow.cpp
-  lubrication_model.cpp
-  lubrication_solver.cpp
-  preconditioned_cg.cpp
-  mobility.cpp
-  near_pairs.cpp
-  pair_tensors.cpp
-  periodic_box.cpp
-  solve_plan.cpp
-  resistance_exact.cpp
-  spectral_stokes.cpp
-  stresslet_solver.cpp
-  suspension_solver.cpp
+  geometry/periodic_box.cpp
+  far_field/envelope_spreader.cpp
+  far_field/fcm_options.cpp
+  far_field/mobility.cpp
+  far_field/spectral_stokes.cpp
+  near_field/fcm_resistance_table.cpp
+  near_field/lubrication_model.cpp
+  near_field/near_pairs.cpp
+  near_field/pair_tensors.cpp
+  near_field/resistance_exact.cpp
+  contact/contact_dance.cpp
+  contact/contact_exponential.cpp
+  suspension/imposed_flow.cpp
+  suspension/lubrication_solver.cpp
+  suspension/preconditioned_cg.cpp
+  suspension/solve_plan.cpp
+  suspension/stresslet_solver.cpp
+  suspension/suspension_solver.cpp
 )
-target_include_directories(fcmcore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+list(TRANSFORM core_folders PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+target_include_directories(fcmcore PUBLIC ${core_folders})
 target_link_libraries(fcmcore PUBLIC ${FFTW3_MPI_LIBRARY} PkgConfig::FFTW3 Eigen3::Eigen MPI::MPI_CXX)
 target_compile_options(fcmcore PRIVATE -Wall -Wextra)
 # The core's users (plugin, tests, tools) must be compiled with the same instruction set: Eigen's
@@ -32,9 +40,10 @@ endif()
 # the FCM resistance tables (tools/fcm_resistance_table) and spheres in a linear flow (the seed's
 # few-body results). Kept off the plugin's link path.
 add_library(fcmunbounded STATIC
-  fcm_pair_mobility.cpp
-  fcm_resistance_fit.cpp
-  pair_trajectory.cpp
+  unbounded/fcm_pair_mobility.cpp
+  unbounded/fcm_resistance_fit.cpp
+  unbounded/pair_trajectory.cpp
 )
+target_include_directories(fcmunbounded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unbounded)
 target_link_libraries(fcmunbounded PUBLIC fcmcore)
 target_compile_options(fcmunbounded PRIVATE -Wall -Wextra)

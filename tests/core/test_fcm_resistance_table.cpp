@@ -1,4 +1,4 @@
-// FCM resistance tables (src/core/fcm_resistance_table.h): the parser on potentials/
+// FCM resistance tables (src/core/near_field/fcm_resistance_table.h): the parser on potentials/
 // fcm_resistance_equal.table (Yeo & Maxey's Tables 1 and 3 verbatim), and the generator (the same code as
 // tools/fcm_resistance_table) for lambda = 1 against those tables, function by function; the paper's
 // normalisation inferred from the numbers; unequal spheres through the 21/22 functions and through the

@@ -1,4 +1,4 @@
-// Two-sphere 22 x 22 matrices (src/core/pair_tensors.h). The key test of the conventions: the exact
+// Two-sphere 22 x 22 matrices (src/core/near_field/pair_tensors.h). The key test of the conventions: the exact
 // mobility scalars and the exact resistance scalars of ../shared/reference/two_sphere_exact (Wilson's
 // Lamb-method values, same s' and lambda) are two independent tables; the inverse of the mobility
 // matrix assembled from the first must be the resistance matrix assembled from the second. Then: the

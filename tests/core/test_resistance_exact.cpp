@@ -1,4 +1,4 @@
-// Exact two-sphere resistance functions (src/core/resistance_exact.h) against the exact tables of
+// Exact two-sphere resistance functions (src/core/near_field/resistance_exact.h) against the exact tables of
 // ../shared/reference/two_sphere_exact (Townsend's near-field forms for s' <= 2.02, Wilson's
 // Lamb-method values for s' >= 2.025), the far-field expansions and contact limits of the
 // reference, the parity rule, the symmetry of the resistance matrix, and dumb inputs.
