@@ -2,8 +2,9 @@
 """Compare two LAMMPS logs of the same input number by number: thermo rows and FCM_RESULT lines.
 
 usage: compare_logs.py reference.log new.log
-Prints the largest relative change |new - ref| / max(|ref|, floor) over all numbers (floor: 1e-12 of the
-largest |ref| in the same column), and where it is. Lines that are not thermo rows or results (timings,
+Prints the largest relative change |new - ref| / |ref| over the numbers above 1e-9 of the largest in their
+line, and where it is; the numbers below that (a PCG residual, a velocity that is zero up to round-off)
+are compared by their absolute change relative to that largest number. Lines that are not thermo rows or results (timings,
 paths, versions) are skipped. Exit status 1 if the two logs have different shapes."""
 
 import re
@@ -36,19 +37,18 @@ def main(ref_path, new_path):
     if len(ref) != len(new) or any(a[0] != b[0] or len(a[1]) != len(b[1]) for a, b in zip(ref, new)):
         print(f"{new_path}: different shape from {ref_path} ({len(ref)} / {len(new)} numeric lines)")
         return 1
-    scale = {}
-    for key, values in ref:
-        cur = scale.setdefault((key, len(values)), [0.0] * len(values))
-        for k, v in enumerate(values):
-            cur[k] = max(cur[k], abs(v))
-    worst, where = 0.0, ""
+    worst, where, noise = 0.0, "", 0.0
     for n, ((key, a), (_, b)) in enumerate(zip(ref, new)):
+        top = max(abs(v) for v in a) if a else 0.0
         for k, (x, y) in enumerate(zip(a, b)):
-            floor = 1e-12 * scale[(key, len(a))][k]
-            d = abs(y - x) / max(abs(x), floor) if (x or y) else 0.0
-            if d > worst:
-                worst, where = d, f"line {n} column {k}: {x!r} -> {y!r}"
-    print(f"{new_path}: {len(ref)} numeric lines, largest relative change {worst:.2e} {where}")
+            if abs(x) > 1e-9 * top:
+                d = abs(y - x) / abs(x)
+                if d > worst:
+                    worst, where = d, f"line {n} column {k}: {x!r} -> {y!r}"
+            elif top > 0:
+                noise = max(noise, abs(y - x) / top)
+    print(f"{new_path}: {len(ref)} numeric lines, largest relative change {worst:.2e} {where}; "
+          f"round-off-sized numbers changed by at most {noise:.1e} of their line's largest")
     return 0
 
 
