@@ -51,7 +51,7 @@ rss = max(int(x) for x in open(f"{out}/b{build}.np{np}.s3.rss").read().split()) 
 log = open(f"{out}/b{build}.np{np}.s3.log").read()
 per = re.search(r"([\d.eE+-]+) s\s+per solve", log)
 pairs = re.findall(r"^\s+\d+\s+\S+\s+(\S+)\s+(\S+)", log, re.M)
-print(f"{build} {np} 3 {rss:.0f} {per.group(1) if per else 'nan'} {pairs[-1][0] if pairs else 'nan'} {max(per_rank):.4g}")
+print(f"{build} {np} 3 {rss:.0f} {per.group(1) if per else 'nan'} {pairs[-1][1] if pairs else 'nan'} {max(per_rank):.4g}")
 PY
   done
 done

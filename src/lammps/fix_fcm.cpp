@@ -168,8 +168,7 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (key == "flow") {
       need(9, "flow");
-      for (int q = 0; q < 9; q++)
-        flow[q] = utils::numeric(FLERR, arg[iarg + 1 + q], false, lmp);
+      for (int q = 0; q < 9; q++) flow[q] = utils::numeric(FLERR, arg[iarg + 1 + q], false, lmp);
       flow_flag = 1;
       iarg += 10;
     } else
@@ -319,8 +318,7 @@ fcm::ImposedFlow FixFCM::imposed_flow() const
 {
   if (flow_flag) return fcm::ImposedFlow::constant_gradient(flow);
   if (!domain->deform_vremap) return fcm::ImposedFlow();
-  return fcm::ImposedFlow::box_rate(domain->h_rate, domain->h_inv, domain->boxlo,
-                                    domain->h_ratelo);
+  return fcm::ImposedFlow::box_rate(domain->h_rate, domain->h_inv, domain->boxlo, domain->h_ratelo);
 }
 
 /* ----------------------------------------------------------------------
@@ -413,8 +411,10 @@ fcm::NearPairs FixFCM::gather_pairs(const fcm::PeriodicBox &box)
   for (size_t k = 0; k < recv.size(); k += NPAIR_PACK) {
     const int i = slot_of(recv[k + PAIR_FIRST]), j = slot_of(recv[k + PAIR_SECOND]);
     if (i < 0 || j < 0) continue;    // a pair with an atom outside the fix group
-    found.push_back({i, j, {recv[k + PAIR_SEPARATION], recv[k + PAIR_SEPARATION + 1],
-                            recv[k + PAIR_SEPARATION + 2]}});
+    found.push_back({i,
+                     j,
+                     {recv[k + PAIR_SEPARATION], recv[k + PAIR_SEPARATION + 1],
+                      recv[k + PAIR_SEPARATION + 2]}});
   }
   return fcm::canonical_near_pairs(box, gx.data(), found);
 }
@@ -486,8 +486,8 @@ void FixFCM::solve(Mode mode)
       std::fill(state[i] + COL_PREVIOUS, state[i] + COL_PREVIOUS + NWARM,
                 std::numeric_limits<double>::quiet_NaN());
     else
-      std::copy(gwarm_last.data() + size_t(NWARM) * s,
-                gwarm_last.data() + size_t(NWARM) * (s + 1), state[i] + COL_PREVIOUS);
+      std::copy(gwarm_last.data() + size_t(NWARM) * s, gwarm_last.data() + size_t(NWARM) * (s + 1),
+                state[i] + COL_PREVIOUS);
     for (int c = 0; c < 3; c++) {
       v[i][c] = solution->velocity[3 * s + c];
       omega[i][c] = solution->angular_velocity[3 * s + c];
@@ -560,10 +560,10 @@ void FixFCM::log_setup() const
       "  envelopes truncated at {} sigma (up to {} grid points each), {}, viscosity {}, "
       "PCG tolerance {} "
       "(at most {} iterations), integrator {}, imposed flow: {}\n  solving:",
-      gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs,
-      solver->smallest_resolution(), solver->largest_resolution(), o.truncation,
-      solver->mobility().spreader().stencil_points(), split_text, mu_user, o.tolerance,
-      o.max_iterations, order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
+      gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs, solver->smallest_resolution(),
+      solver->largest_resolution(), o.truncation, solver->mobility().spreader().stencil_points(),
+      split_text, mu_user, o.tolerance, o.max_iterations,
+      order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
   if (plan.forces) text += " force monopoles,";
   if (plan.torques) text += " torque dipoles,";
   if (plan.lubrication)
@@ -581,4 +581,3 @@ double FixFCM::compute_vector(int i)
 {
   return vector[i];
 }
-

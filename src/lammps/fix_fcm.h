@@ -72,7 +72,8 @@ class FixFCM : public Fix {
   std::unique_ptr<fcm::SuspensionOptions> options;
   std::unique_ptr<fcm::SuspensionSolver> solver;
   class FCMNearField *near_field;    // the pair style that supplies lubrication pairs, or null
-  const fcm::FcmResistanceTable *lubrication_table;    // the table the solver's model was built from
+  const fcm::FcmResistanceTable
+      *lubrication_table;    // the table the solver's model was built from
   double lubrication_gap_floor;
   double mu_user;        // viscosity as given (pressure x time units)
   int order;             // Integrator
@@ -101,10 +102,10 @@ class FixFCM : public Fix {
   std::vector<tagint> gtag;
   std::vector<double> gx, gradius, gforce, gtorque, gwarm_last, gwarm_before;
   std::vector<int> local_index;    // gathered position of each local group atom (-1 otherwise)
-  std::vector<double> lamda;       // fractional coordinates (final_integrate to end_of_step; scratch)
-  class Fix *deform_fix;           // fix deform, when the box deforms
-  bool advance_deferred;           // this step's box advance waits for fix deform's flip
-  double h_before_flip[6];         // the box (Domain::h) before that flip
+  std::vector<double> lamda;    // fractional coordinates (final_integrate to end_of_step; scratch)
+  class Fix *deform_fix;        // fix deform, when the box deforms
+  bool advance_deferred;        // this step's box advance waits for fix deform's flip
+  double h_before_flip[6];      // the box (Domain::h) before that flip
 
   void solve(bool describe_only = false);    // describe_only: plan and log the solve, do not run it
   // a step's solve; at set-up also the log lines, or those alone (DESCRIBE: after a restart)

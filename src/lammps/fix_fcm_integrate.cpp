@@ -185,4 +185,3 @@ void FixFCM::push_history(bool overwrite_newest)
   nhistory = overwrite_newest ? std::max(nhistory, 1) : std::min(nhistory + 1, int(NHISTORY));
   history_dt = update->dt;
 }
-

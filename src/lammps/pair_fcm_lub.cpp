@@ -117,32 +117,32 @@ void PairFCMLub::compute(int eflag, int vflag)
   const double eps_cut = cut_reduced - 2.0;
   double eps_min = eps_cut;    // smallest reduced gap of the pairs within the cutoff on this rank
 
-  for_each_pair_within_cutoff([&](int i, int j, const double *del, double r, double a_mean,
-                                  double eps) {
-    eps_min = MIN(eps_min, eps);
-    // a pair seen by two ranks (newton off, ghost j) counts half on each
-    const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-    if (eps < 0.0) pvector[0] += share;
-    if (!contact) return;
+  for_each_pair_within_cutoff(
+      [&](int i, int j, const double *del, double r, double a_mean, double eps) {
+        eps_min = MIN(eps_min, eps);
+        // a pair seen by two ranks (newton off, ghost j) counts half on each
+        const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+        if (eps < 0.0) pvector[0] += share;
+        if (!contact) return;
 
-    const fcm::ContactResult c = contact->evaluate(eps, a_mean);
-    if (c.regularised) pvector[1] += share;
-    if (r == 0.0) return;    // coincident centres: no line of centres to push along
-    const double fpair = c.force / r;
+        const fcm::ContactResult c = contact->evaluate(eps, a_mean);
+        if (c.regularised) pvector[1] += share;
+        if (r == 0.0) return;    // coincident centres: no line of centres to push along
+        const double fpair = c.force / r;
 
-    f[i][0] += del[0] * fpair;
-    f[i][1] += del[1] * fpair;
-    f[i][2] += del[2] * fpair;
-    if (newton_pair || j < nlocal) {
-      f[j][0] -= del[0] * fpair;
-      f[j][1] -= del[1] * fpair;
-      f[j][2] -= del[2] * fpair;
-    }
+        f[i][0] += del[0] * fpair;
+        f[i][1] += del[1] * fpair;
+        f[i][2] += del[2] * fpair;
+        if (newton_pair || j < nlocal) {
+          f[j][0] -= del[0] * fpair;
+          f[j][1] -= del[1] * fpair;
+          f[j][2] -= del[2] * fpair;
+        }
 
-    double evdwl = 0.0;
-    if (eflag) evdwl = c.energy - energy_offset(a_mean);
-    if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, del[0], del[1], del[2]);
-  });
+        double evdwl = 0.0;
+        if (eflag) evdwl = c.energy - energy_offset(a_mean);
+        if (evflag) ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair, del[0], del[1], del[2]);
+      });
 
   // compute pair sums pvector over the ranks: the minimum is reduced here (every rank calls compute())
   // and held by rank 0 alone, so that the sum returns it unchanged

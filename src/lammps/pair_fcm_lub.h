@@ -54,7 +54,8 @@ class PairFCMLub : public Pair, public FCMNearField {
   int lubrication;            // 1 if lubrication corrections are requested
   std::string table_file;     // FCM resistance functions (eq. 45, Tables 1, 3)
   double lub_gap_min;         // lubrication functions held below this gap
-  std::unique_ptr<fcm::FcmResistanceTable> lub_table;    // read at init_style when lubrication is on
+  std::unique_ptr<fcm::FcmResistanceTable>
+      lub_table;    // read at init_style when lubrication is on
   std::unique_ptr<fcm::ContactLaw> contact;
   double *maxrad;    // per-type largest radius, for init_one()
   bool warned_overlap;

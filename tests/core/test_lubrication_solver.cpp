@@ -86,9 +86,10 @@ fcm::LubricationPairs rank_share(const fcm::LubricationPairs &pairs, MPI_Comm co
 
 fcm::LubricationModel equal_sphere_model(double floor)
 {
-  return fcm::LubricationModel(fcm::FcmResistanceTable::read(std::string(FCM_SOURCE_DIR) +
-                                                             "/potentials/fcm_resistance_equal.table"),
-                               floor);
+  return fcm::LubricationModel(
+      fcm::FcmResistanceTable::read(std::string(FCM_SOURCE_DIR) +
+                                    "/potentials/fcm_resistance_equal.table"),
+      floor);
 }
 
 }    // namespace
@@ -275,7 +276,8 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
   fcm::LubricationPairs pairs;
   int held = 0;
   for (auto [i, j] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{0, 2}}) {
-    const double r[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]};
+    const double r[3] = {x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1],
+                         x[3 * j + 2] - x[3 * i + 2]};
     pairs.first.push_back(i), pairs.second.push_back(j);
     pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
     pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
@@ -299,7 +301,8 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
     const int at[2] = {pairs.first[p], pairs.second[p]};
     for (int a = 0; a < 2; a++)
       for (int b = 0; b < 2; b++) {
-        k.block<11, 11>(11 * at[a], 11 * at[b]) += pairs.correction[p].block<11, 11>(11 * a, 11 * b);
+        k.block<11, 11>(11 * at[a], 11 * at[b]) +=
+            pairs.correction[p].block<11, 11>(11 * a, 11 * b);
         for (int cc = 0; cc < 3; cc++) {
           const double s = pairs.flow_shift[p][3 * b + cc];
           for (int row = 0; row < 6; row++)
@@ -310,8 +313,12 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
       }
   }
   Eigen::MatrixXd kgg(6 * n, 6 * n), kge(6 * n, 5 * n), keg(5 * n, 6 * n), kee(5 * n, 5 * n);
-  auto motion = [](int r) { return 11 * (r / 6) + r % 6; };
-  auto rate = [](int r) { return 11 * (r / 5) + 6 + r % 5; };
+  auto motion = [](int r) {
+    return 11 * (r / 6) + r % 6;
+  };
+  auto rate = [](int r) {
+    return 11 * (r / 5) + 6 + r % 5;
+  };
   for (int r = 0; r < 6 * n; r++) {
     for (int cc = 0; cc < 6 * n; cc++) kgg(r, cc) = k(motion(r), motion(cc));
     for (int cc = 0; cc < 5 * n; cc++) kge(r, cc) = k(motion(r), rate(cc));
@@ -327,9 +334,9 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
   pb.force = force.data(), pb.torque = torque.data(), pb.radius = radius.data();
   std::copy(strain, strain + 5, pb.imposed_strain);
   std::vector<double> s_out(5 * n), s_tot(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
-  const fcm::SolveReport rep = fcm::solve_lubricated(
-      m, pb, rank_share(pairs, MPI_COMM_WORLD),
-      {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
+  const fcm::SolveReport rep =
+      fcm::solve_lubricated(m, pb, rank_share(pairs, MPI_COMM_WORLD),
+                            {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
   EXPECT_TRUE(rep.converged);
   const double gscale = gamma.cwiseAbs().maxCoeff(), sscale = stress.cwiseAbs().maxCoeff();
   double gerr = 0, serr = 0, rel01 = 0, rel01_dense = 0;
@@ -337,10 +344,12 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
     for (int cc = 0; cc < 3; cc++)
       gerr = std::max({gerr, std::abs(vel[3 * q + cc] - gamma(6 * q + cc)),
                        std::abs(omg[3 * q + cc] - gamma(6 * q + 3 + cc))});
-    for (int cc = 0; cc < 5; cc++) serr = std::max(serr, std::abs(s_out[5 * q + cc] - stress(5 * q + cc)));
+    for (int cc = 0; cc < 5; cc++)
+      serr = std::max(serr, std::abs(s_out[5 * q + cc] - stress(5 * q + cc)));
   }
   for (int cc = 0; cc < 3; cc++)
-    rel01 += (vel[3 + cc] - vel[cc]) * d01[cc], rel01_dense += (gamma(6 + cc) - gamma(cc)) * d01[cc];
+    rel01 += (vel[3 + cc] - vel[cc]) * d01[cc],
+        rel01_dense += (gamma(6 + cc) - gamma(cc)) * d01[cc];
   std::printf("[ held pair pcg ] %d iterations: max rel. error gamma %.1e, S %.1e vs dense solve; "
               "disturbance closing velocity of the held pair %.6f (dense %.6f)\n",
               rep.iterations, gerr / gscale, serr / sscale, rel01, rel01_dense);
@@ -374,16 +383,17 @@ TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
     pb.radius = radius.data();
     std::copy(strain, strain + 5, pb.imposed_strain);
     std::vector<double> s(10), s_tot(10, 0.0), v(6, 0.0), w(6, 0.0);
-    const fcm::SolveReport rep = fcm::solve_lubricated(
-        m, pb, rank_share(pairs, MPI_COMM_WORLD), {s.data(), s_tot.data(), v.data(), w.data()},
-        true);
+    const fcm::SolveReport rep =
+        fcm::solve_lubricated(m, pb, rank_share(pairs, MPI_COMM_WORLD),
+                              {s.data(), s_tot.data(), v.data(), w.data()}, true);
     EXPECT_TRUE(rep.converged);
     closing[shifted] = (v[3] - v[0]) + grad[0] * sep[0];
   }
   const double exact = 4.077 * floor * (2.0 + floor);
-  std::printf("[ held pair ] eps %.2f in strain: relative velocity %.4e with the flow shift, B&G at the "
-              "floor %.4e; %.4e with the flow at the real centres\n",
-              eps, closing[1], exact, closing[0]);
+  std::printf(
+      "[ held pair ] eps %.2f in strain: relative velocity %.4e with the flow shift, B&G at the "
+      "floor %.4e; %.4e with the flow at the real centres\n",
+      eps, closing[1], exact, closing[0]);
   // measured 0.3 % above (the FCM part and the images, O((a/L)^3) ~ 1e-4): tolerance 1 %
   EXPECT_NEAR(closing[1] / exact, 1.0, 0.01);
   EXPECT_GT(std::abs(closing[0]), 100.0 * exact);    // the branch matters
@@ -415,7 +425,8 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
   fcm::LubricationPairs pairs;
   for (int i = 0; i < n; i++)
     for (int j = i + 1; j < n; j++) {
-      double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1], s.x[3 * j + 2] - s.x[3 * i + 2]};
+      double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1],
+                     s.x[3 * j + 2] - s.x[3 * i + 2]};
       // minimum image (upper-triangular cell, tilt in xy only)
       const double sy = std::round(r[1] / box.ly);
       r[0] -= sy * box.xy, r[1] -= sy * box.ly;
@@ -441,8 +452,8 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
     out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
         out[run][3].assign(3 * n, 0.0);
     rep[run] = fcm::solve_lubricated(
-        m, pb, run == 0 ? pairs : share, {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()},
-        true);
+        m, pb, run == 0 ? pairs : share,
+        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true);
     EXPECT_TRUE(rep[run].converged);
   }
   EXPECT_EQ(rep[0].iterations, rep[1].iterations);
@@ -454,9 +465,10 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
       scale = std::max(scale, std::abs(out[0][f][q]));
     worst[f] /= scale;
   }
-  std::printf("[ lubricated ranks ] %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
-              "V %.1e, Omega %.1e against one rank\n",
-              nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
+  std::printf(
+      "[ lubricated ranks ] %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
+      "V %.1e, Omega %.1e against one rank\n",
+      nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
   // measured 5e-11 on 2 ranks (round-off through the held pair's 1/eps ~ 1e6 stiffness)
   EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), 1e-9) << nranks << " ranks";
 }

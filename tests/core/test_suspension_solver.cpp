@@ -192,12 +192,14 @@ TEST(SuspensionSolver, IsTheLubricatedSolveWithTheImposedFlow)
   EXPECT_TRUE(solver.prepare(box, spheres, flow, pairs).lubrication);
   // cold, then from a start extrapolated from two perturbed solves before
   std::vector<double> last(11 * n, 0.0), before(11 * n, std::numeric_limits<double>::quiet_NaN());
-  const fcm::SuspensionSolution cold = solver.solve(spheres, flow, pairs, last.data(), before.data());
+  const fcm::SuspensionSolution cold =
+      solver.solve(spheres, flow, pairs, last.data(), before.data());
   ASSERT_TRUE(cold.report.converged);
   before = cold.unknowns;
   last = cold.unknowns;
   for (size_t q = 0; q < last.size(); q++) before[q] *= 1.02, last[q] *= 1.01;
-  const fcm::SuspensionSolution warm = solver.solve(spheres, flow, pairs, last.data(), before.data());
+  const fcm::SuspensionSolution warm =
+      solver.solve(spheres, flow, pairs, last.data(), before.data());
   ASSERT_TRUE(warm.report.converged);
   EXPECT_LT(warm.report.iterations, cold.report.iterations);
 
@@ -215,7 +217,8 @@ TEST(SuspensionSolver, IsTheLubricatedSolveWithTheImposedFlow)
         EXPECT_NEAR(sol->angular_velocity[3 * i + c], omega_inf[c] + omg[3 * i + c],
                     1e-8 * scale_v);
       }
-      for (int c = 0; c < 5; c++) EXPECT_NEAR(sol->stresslet[5 * i + c], st[5 * i + c], 1e-8 * scale_s);
+      for (int c = 0; c < 5; c++)
+        EXPECT_NEAR(sol->stresslet[5 * i + c], st[5 * i + c], 1e-8 * scale_s);
     }
     // eq. 78 against the stresslets
     double xy = 0.0;

@@ -19,13 +19,15 @@ ImposedFlow ImposedFlow::constant_gradient(const double g[9])
 ImposedFlow ImposedFlow::box_rate(const double h_rate[6], const double h_inv[6], const double lo[3],
                                   const double lo_rate[3])
 {
-  const double hdot[9] = {h_rate[0], h_rate[5], h_rate[4], 0.0, h_rate[1], h_rate[3], 0.0, 0.0, h_rate[2]};
-  const double hinv[9] = {h_inv[0], h_inv[5], h_inv[4], 0.0, h_inv[1], h_inv[3], 0.0, 0.0, h_inv[2]};
+  const double hdot[9] = {h_rate[0], h_rate[5], h_rate[4], 0.0,      h_rate[1],
+                          h_rate[3], 0.0,       0.0,       h_rate[2]};
+  const double hinv[9] = {h_inv[0], h_inv[5], h_inv[4], 0.0,     h_inv[1],
+                          h_inv[3], 0.0,      0.0,      h_inv[2]};
   ImposedFlow flow;
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++)
-      flow.g_[3 * a + b] = hdot[3 * a] * hinv[b] + hdot[3 * a + 1] * hinv[3 + b] +
-          hdot[3 * a + 2] * hinv[6 + b];
+      flow.g_[3 * a + b] =
+          hdot[3 * a] * hinv[b] + hdot[3 * a + 1] * hinv[3 + b] + hdot[3 * a + 2] * hinv[6 + b];
   std::copy(lo, lo + 3, flow.origin_.begin());
   std::copy(lo_rate, lo_rate + 3, flow.origin_velocity_.begin());
   return flow;
@@ -39,15 +41,20 @@ void ImposedFlow::validate() const
     throw std::invalid_argument("the imposed velocity gradient is not finite");
   const double trace = g_[0] + g_[4] + g_[8];
   if (std::abs(trace) > 1e-10 * (std::abs(g_[0]) + std::abs(g_[4]) + std::abs(g_[8])))
-    throw std::invalid_argument(
-        "the imposed velocity gradient has trace " + std::to_string(trace) +
-        ": it must be traceless (Stokes flow is incompressible; a deforming box must keep its volume)");
+    throw std::invalid_argument("the imposed velocity gradient has trace " + std::to_string(trace) +
+                                ": it must be traceless (Stokes flow is incompressible; a "
+                                "deforming box must keep its volume)");
 }
 
 bool ImposedFlow::at_rest() const
 {
-  return std::all_of(g_.begin(), g_.end(), [](double v) { return v == 0.0; }) &&
-      std::all_of(origin_velocity_.begin(), origin_velocity_.end(), [](double v) { return v == 0.0; });
+  return std::all_of(g_.begin(), g_.end(),
+                     [](double v) {
+                       return v == 0.0;
+                     }) &&
+      std::all_of(origin_velocity_.begin(), origin_velocity_.end(), [](double v) {
+           return v == 0.0;
+         });
 }
 
 void ImposedFlow::velocity(const double x[3], double u[3]) const

@@ -30,7 +30,10 @@ namespace {
   }
 
   // offsets of sphere a's (0 or 1) velocity-force entries within a pair block (pair_tensors.h)
-  constexpr int motion_index(int a, int r) { return pair_index_force(a) + r; }
+  constexpr int motion_index(int a, int r)
+  {
+    return pair_index_force(a) + r;
+  }
 
   bool held(const LubricationPairs &pairs, size_t p)
   {
@@ -53,7 +56,8 @@ namespace {
         const PairMatrix &m = pairs.correction[p];
         for (int r = 0; r < 12; r++) {
           double row = 0.0;
-          for (int q = 0; q < 12; q++) row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
+          for (int q = 0; q < 12; q++)
+            row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
           sum[6 * particle[r / 6] + r % 6] += row;
         }
       }
@@ -70,11 +74,12 @@ namespace {
     LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,
                      const LubricationPairs &pairs, const std::vector<char> &paired,
                      bool constrain) :
-        mobility_(mobility), problem_(problem), pairs_(pairs), paired_(paired),
-        constrain_(constrain), n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)),
-        ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
-        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0),
-        neg_s_(5 * size_t(n_)), flow_(6 * size_t(n_)), product_(6 * size_t(n_))
+        mobility_(mobility),
+        problem_(problem), pairs_(pairs), paired_(paired), constrain_(constrain),
+        n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)), ang_(3 * size_t(n_)),
+        out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)), gamma_(6 * size_t(n_)),
+        resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_)), flow_(6 * size_t(n_)),
+        product_(6 * size_t(n_))
     {
       const double mu = mobility.options().viscosity;
       for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
@@ -87,11 +92,13 @@ namespace {
     void mobility_apply(const double *f, const double *s, Vec &gamma, double *e)
     {
       for (int i = 0; i < n_; i++)
-        for (int c = 0; c < 3; c++) lin_[3 * i + c] = f[6 * i + c], ang_[3 * i + c] = f[6 * i + 3 + c];
+        for (int c = 0; c < 3; c++)
+          lin_[3 * i + c] = f[6 * i + c], ang_[3 * i + c] = f[6 * i + 3 + c];
       mobility_.apply({lin_.data(), ang_.data(), constrain_ ? s : nullptr},
                       {out_v_.data(), out_w_.data(), constrain_ ? e : nullptr});
       for (int i = 0; i < n_; i++)
-        for (int c = 0; c < 3; c++) gamma[6 * i + c] = out_v_[3 * i + c], gamma[6 * i + 3 + c] = out_w_[3 * i + c];
+        for (int c = 0; c < 3; c++)
+          gamma[6 * i + c] = out_v_[3 * i + c], gamma[6 * i + 3 + c] = out_w_[3 * i + c];
       applies++;
     }
     void restrict_to_pairs(double *g) const
@@ -142,11 +149,12 @@ namespace {
     void stepped(double alpha) override
     {
       for (size_t k = 0; k < gamma_.size(); k++) {
-        gamma_all[k] -= alpha * gamma_[k];                      // eq. 61
+        gamma_all[k] -= alpha * gamma_[k];                    // eq. 61
         gamma_paired[k] += alpha * resistance_inverse_[k];    // eq. 60: R^-1 F_lub
       }
     }
-    void redirected(const Vec &r, double beta) override    // eq. 58-59: R^-1 p_f = r_f + beta R^-1 p_f
+    void redirected(const Vec &r,
+                    double beta) override    // eq. 58-59: R^-1 p_f = r_f + beta R^-1 p_f
     {
       for (size_t k = 0; k < resistance_inverse_.size(); k++)
         resistance_inverse_[k] = r[k] + beta * resistance_inverse_[k];

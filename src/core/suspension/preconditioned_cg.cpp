@@ -28,7 +28,7 @@ CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vect
   for (int it = 1; it <= options.max_iterations; it++) {
     system.apply(p, ap);
     const double alpha = rz / system.dot(p, ap);    // eq. 51
-    for (std::size_t k = 0; k < x.size(); k++) {         // eq. 52, 53
+    for (std::size_t k = 0; k < x.size(); k++) {    // eq. 52, 53
       x[k] += alpha * p[k];
       r[k] -= alpha * ap[k];
     }

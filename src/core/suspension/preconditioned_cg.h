@@ -29,10 +29,10 @@ class CgSystem {
  public:
   using Vec = std::vector<double>;
   virtual ~CgSystem() = default;
-  virtual void apply(const Vec &p, Vec &ap) = 0;               // ap = A p
-  virtual void precondition(const Vec &r, Vec &z) = 0;         // z = P^-1 r
-  virtual double residual_norm(const Vec &r) const = 0;        // compared with the tolerance
-  virtual double dot(const Vec &a, const Vec &b) const;        // the inner product of A's space
+  virtual void apply(const Vec &p, Vec &ap) = 0;           // ap = A p
+  virtual void precondition(const Vec &r, Vec &z) = 0;     // z = P^-1 r
+  virtual double residual_norm(const Vec &r) const = 0;    // compared with the tolerance
+  virtual double dot(const Vec &a, const Vec &b) const;    // the inner product of A's space
   // x += alpha p has just been made (p the direction last applied)
   virtual void stepped(double alpha) { (void) alpha; }
   // the direction has become p = z + beta p for the residual r (beta = 0: the first direction)

@@ -30,13 +30,13 @@ namespace {
    public:
     StressletSystem(FcmMobility &mobility, const MobilityProblem &problem,
                     const MobilitySolution &solution, double strain_scale) :
-        mobility_(mobility), solution_(solution), n_(mobility.particles()),
-        norm_(1.0 / (strain_scale * std::sqrt(double(n_)))), kappa_(n_),
-        velocity_(3 * size_t(n_)), angular_velocity_(3 * size_t(n_))
+        mobility_(mobility),
+        solution_(solution), n_(mobility.particles()),
+        norm_(1.0 / (strain_scale * std::sqrt(double(n_)))), kappa_(n_), velocity_(3 * size_t(n_)),
+        angular_velocity_(3 * size_t(n_))
     {
       const double mu = mobility.options().viscosity;
-      for (int q = 0; q < n_; q++)
-        kappa_[q] = dilute_strain_resistance(mu, problem.radius[q]);
+      for (int q = 0; q < n_; q++) kappa_[q] = dilute_strain_resistance(mu, problem.radius[q]);
     }
     int applies = 0;
 

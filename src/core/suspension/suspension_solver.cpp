@@ -52,9 +52,9 @@ size_t SuspensionSolver::memory_bytes() const
   const size_t blocks = share_.correction.capacity() * sizeof(PairMatrix) +
       share_.flow_shift.capacity() * sizeof(share_.flow_shift[0]) +
       (share_.first.capacity() + share_.second.capacity()) * sizeof(int);
-  const size_t vectors = (solution_.velocity.capacity() + solution_.angular_velocity.capacity() +
-                          solution_.stresslet.capacity() + solution_.unknowns.capacity() +
-                          start_.capacity()) *
+  const size_t vectors =
+      (solution_.velocity.capacity() + solution_.angular_velocity.capacity() +
+       solution_.stresslet.capacity() + solution_.unknowns.capacity() + start_.capacity()) *
       sizeof(double);
   return mobility_.memory_bytes() + blocks + vectors;
 }
@@ -96,9 +96,13 @@ const SolvePlan &SuspensionSolver::prepare(const PeriodicBox &box, const Suspens
   facts.stresslet_requested = options_.stresslets;
   double e[5];
   flow.strain_rate(e);
-  facts.imposed_strain = std::any_of(e, e + 5, [](double v) { return v != 0.0; });
+  facts.imposed_strain = std::any_of(e, e + 5, [](double v) {
+    return v != 0.0;
+  });
   auto any_nonzero = [&](const double *v) {
-    return v && std::any_of(v, v + 3 * size_t(s.n), [](double c) { return c != 0.0; });
+    return v && std::any_of(v, v + 3 * size_t(s.n), [](double c) {
+             return c != 0.0;
+           });
   };
   facts.any_force = any_nonzero(s.force);
   facts.any_torque = any_nonzero(s.torque);
@@ -135,7 +139,10 @@ void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow
     const double *r = pairs.separation.data() + 3 * p;
     share_.correction[p - begin] = lubrication_->correction(a1, a2, r, mu);
     const auto shift = lubrication_->held_flow_shift(a1, a2, r, grad.data());
-    if (std::all_of(shift.begin(), shift.end(), [](double v) { return v == 0.0; })) continue;
+    if (std::all_of(shift.begin(), shift.end(), [](double v) {
+          return v == 0.0;
+        }))
+      continue;
     share_.flow_shift.resize(count);
     share_.flow_shift[p - begin] = shift;
   }
@@ -163,7 +170,8 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
     for (int i = 0; i < n; i++) {
       const double *prev = before + size_t(W) * i;
       if (std::isnan(prev[0])) continue;
-      for (int q = 0; q < W; q++) start_[size_t(W) * i + q] = 2.0 * last[size_t(W) * i + q] - prev[q];
+      for (int q = 0; q < W; q++)
+        start_[size_t(W) * i + q] = 2.0 * last[size_t(W) * i + q] - prev[q];
     }
   SuspensionSolution &out = solution_;
   out.unknowns.resize(size_t(W) * n);
@@ -187,9 +195,9 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   problem.radius = s.radius;
   flow.strain_rate(problem.imposed_strain);
   out.stresslet.resize(5 * size_t(n));
-  out.report = solve_lubricated(mobility_, problem, share_,
-                                {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()},
-                                plan_.stresslets);
+  out.report = solve_lubricated(
+      mobility_, problem, share_,
+      {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()}, plan_.stresslets);
 
   double omega_inf[3];
   flow.rotation_rate(omega_inf);

@@ -51,7 +51,8 @@ struct SuspensionSolution {
   std::vector<double> velocity, angular_velocity;    // V, Omega, the imposed flow included
   std::vector<double> stresslet;                     // S of eq. 68, 5 per sphere (traceless basis)
   std::vector<double> unknowns;                      // UNKNOWNS_PER_SPHERE: the next warm start
-  std::array<double, 6> bulk_stress{};    // eq. 78, (1/V) sum_n S_n: xx yy zz xy xz yz (force / area)
+  std::array<double, 6>
+      bulk_stress{};    // eq. 78, (1/V) sum_n S_n: xx yy zz xy xz yz (force / area)
   SolveReport report;
 };
 
@@ -78,8 +79,8 @@ class SuspensionSolver {
   // finite, and resolved by the grid: a/dx >= 1 for the smallest, dx the spacing the tilted grid
   // resolves) and decides the plan; throws std::invalid_argument with what is wrong and what to do.
   // Warnings for the log (a coarse grid) are in warnings() until the next call.
-  const SolvePlan &prepare(const PeriodicBox &box, const Suspension &spheres, const ImposedFlow &flow,
-                           const NearPairs &pairs);
+  const SolvePlan &prepare(const PeriodicBox &box, const Suspension &spheres,
+                           const ImposedFlow &flow, const NearPairs &pairs);
   const std::vector<std::string> &warnings() const { return warnings_; }
 
   // Solves for the configuration of the last prepare(). last and before (UNKNOWNS_PER_SPHERE each per
@@ -103,7 +104,8 @@ class SuspensionSolver {
   SuspensionOptions options_;
   FcmMobility mobility_;
   std::unique_ptr<LubricationModel> lubrication_;
-  LubricationPairs share_;    // this rank's share of the pairs with their blocks, kept for its memory
+  LubricationPairs
+      share_;    // this rank's share of the pairs with their blocks, kept for its memory
   SolvePlan plan_;
   std::vector<std::string> warnings_;
   double resolution_[2] = {0.0, 0.0};
