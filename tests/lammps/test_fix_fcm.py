@@ -313,30 +313,54 @@ dump_modify f format float %.17g sort id
 
 class BesideKspace(unittest.TestCase):
     def test_pppm_rebuilding_its_ffts_does_not_break_fix_fcm(self):
-        # PPPM's FFT3d calls fftw_cleanup() when it is rebuilt, which unregisters FFTW's MPI planners
-        script = """units lj
+        # PPPM's FFT3d calls fftw_cleanup() when it is rebuilt, which unregisters FFTW's MPI planners and fix
+        # fcm re-plans. One charged sphere (a = 1, L = 10, a/dx = 3.2) pushed by fix addforce: by the cubic
+        # symmetry of the periodic cell the Coulomb force on a lone charge (with PPPM's neutralising
+        # background) is zero, so before and after every re-plan the sphere must settle at Hasimoto's
+        # U = F/(6 pi mu a) (1 - 2.8373 c + 4.19 c^3 - 27.4 c^6), c = a/L = 0.1. The Gaussian envelope is not a
+        # rigid sphere at high order in c (its c^6 term differs; -27.4 c^6 is 2.7e-5 here) and PPPM leaves a
+        # small self-force at 1e-4 accuracy: tolerance 5e-4 relative on U (measured -2.3e-4, the same on 1
+        # and 2 ranks and before and after the re-plan), 5e-4 U0 on the transverse components.
+        a, l, mu, f = 1.0, 10.0, 1.0, 2.0
+        script = f"""units lj
 atom_style hybrid sphere charge
+atom_modify map array
 boundary p p p
-region box block 0 10 0 10 0 10
+region box block 0 {l} 0 {l} 0 {l}
 create_box 1 box
-create_atoms 1 single 3 3 3
-create_atoms 1 single 6 6 6
-set atom * diameter 1.0
+create_atoms 1 single 3.3 4.1 6.7
+set atom * diameter {2 * a}
 set atom 1 charge 1.0
-set atom 2 charge -1.0
 pair_style coul/long 3.0
 pair_coeff * *
 kspace_style pppm 1e-4
-fix hydro all fcm mu 1.0 grid 32 32 32
+fix push all addforce 0 0 {-f}
+fix hydro all fcm mu {mu} grid 32 32 32 tol 1e-10
+dump d all custom 1 out.dump id vx vy vz
+dump_modify d format float %.17g sort id
 run 1
 run 1
 unfix hydro
-fix hydro all fcm mu 1.0 grid 32 32 32
+fix hydro all fcm mu {mu} grid 32 32 32 tol 1e-10
 run 1
-print "PPPM_OK"
 """
-        run = run_lmp(script, nprocs=2)
-        self.assertIn("PPPM_OK", run.log)
+        u0 = f / (6.0 * math.pi * mu * a)
+        want = -u0 * hasimoto(a / l)
+        for nprocs in (1, 2):
+            run = run_lmp(script, nprocs=nprocs)
+            with open(run.path("out.dump")) as fh:
+                snapshots = fh.read().split("ITEM: TIMESTEP")[1:]
+            # steps 0 to 3 (a run does not write a step twice); step 3 comes after fix fcm's re-plan
+            self.assertEqual([int(snap.split()[0]) for snap in snapshots], [0, 1, 2, 3])
+            for k, snap in enumerate(snapshots):
+                lines = snap.splitlines()
+                cols = next(w.split()[2:] for w in lines if w.startswith("ITEM: ATOMS"))
+                atom = dict(zip(cols, map(float, lines[-1].split())))
+                print(f"PPPM beside fix fcm, {nprocs} ranks, snapshot {k}: vz {atom['vz']:.9f}, "
+                      f"Hasimoto {want:.9f}, relative {atom['vz'] / want - 1:.1e}")
+                self.assertAlmostEqual(atom["vz"] / want, 1.0, delta=5e-4, msg=f"{nprocs} ranks, snapshot {k}")
+                for c in ("vx", "vy"):
+                    self.assertLess(abs(atom[c]), 5e-4 * u0, msg=f"{c}, {nprocs} ranks, snapshot {k}")
 
 
 class BadInput(unittest.TestCase):
