@@ -4,6 +4,7 @@ flow of two spheres near contact (Jeffrey & Onishi's X^A, written out here), and
 to 1e-6, overlap, a seven-sphere chain, a dense packing, unequal spheres, ranks, non-convergence."""
 
 import math
+import os
 import random
 import unittest
 
@@ -36,6 +37,29 @@ def squeeze_exact(eps):
     return 1.0 / (1.0 / (2.0 * eps) + 0.45 * math.log(1.0 / eps) + 0.995419 + 0.350153)
 
 
+REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "shared", "reference",
+                         "two_sphere_exact", "scalars_general_mobility_midfield.txt")
+
+
+def mobility_row(s_prime):
+    """Equal-sphere exact mobility scalars at s' = r/a (xa11, xa12, ya11, ya12, yb11, yb12, ...), or None."""
+    if not os.path.exists(REFERENCE):
+        return None
+    names = ("xa", "ya", "yb", "xc", "yc")
+    out = {}
+    with open(REFERENCE) as fh:
+        for line in fh:
+            w = line.split()
+            try:
+                s, lam, gam = float(w[0]), float(w[1]), float(w[2])
+            except (ValueError, IndexError):
+                continue
+            if abs(s - s_prime) < 1e-9 and lam == 1.0:
+                for k, n in enumerate(names):
+                    out[n + ("11" if gam == 0.0 else "12")] = float(w[3 + k])
+    return out or None
+
+
 class SeedPairs(unittest.TestCase):
     def test_pair_in_pure_strain_table2(self):
         for nprocs in (1, 2):
@@ -57,6 +81,19 @@ class SeedPairs(unittest.TestCase):
         a, b = read_dump(run.path("out.dump"))
         print(f"settling pair r = 2.1 a: Omega a/U0 = {a['omegay']:.4f} (paper 0.139, exact 0.137)")
         self.assertAlmostEqual(abs(a["omegay"]), 0.137, delta=0.002)
+        # settling speed: exact two-sphere mobility (Wilson's Lamb-method scalars at s' = 2.1) with the
+        # leading periodic correction of a cell of side L holding two spheres of force F each,
+        # -2 x 2.8373 (a/L) U0; the remainder is O((r/L)^2, (a/L)^3) and FCM-LUB's near-field error (1 %
+        # in the seed): bound 1.5 %
+        row = mobility_row(2.1)
+        if row is None:
+            print("two_sphere_exact reference absent: settling speed not checked")
+        else:
+            u_exact = row["ya11"] + row["ya12"] - 2.0 * 2.837297 / 24.0
+            u = -0.5 * (a["vz"] + b["vz"])
+            print(f"settling pair r = 2.1 a: U/U0 {u:.5f}, exact two-sphere with periodic correction {u_exact:.5f}")
+            self.assertAlmostEqual(u / u_exact, 1.0, delta=0.015)
+            self.assertAlmostEqual(1.5 * abs(row["yb11"] + row["yb12"]), 0.137, delta=5e-4)   # the 0.137 above
         self.assertAlmostEqual(a["omegay"], -b["omegay"], delta=1e-9)
 
 
@@ -86,10 +123,20 @@ class StiffCases(unittest.TestCase):
             if eps <= 1e-2:
                 self.assertAlmostEqual(closing / squeeze_exact(eps), 1.0, delta=0.02, msg=f"eps {eps}")
 
-    def test_overlap_is_finite(self):
-        a, b, thermo = self.squeeze(-0.01)
-        self.assertTrue(all(math.isfinite(a[k]) for k in ("vx", "vy", "vz")))
-        self.assertLess(abs(a["vx"]), 1e-3)    # held at the gap floor: barely moving
+    def test_overlap_is_held_at_the_gap_floor(self):
+        # An overlapping pair (eps = -0.01) pushed together by +-F: below the floor its R^L is that of the
+        # floor's separation, so it closes at the exact squeeze rate of a pair at eps = floor (1e-6 by default,
+        # lubgap 1e-4 below); the neglected terms are those of the gap tests above (O(eps ln eps) relative
+        # and the far field at the real centres, O(eps)): bound 2 %, as there.
+        for floor, extra in ((1e-6, ""), (1e-4, " lubgap 1e-4")):
+            a, b, thermo = self.squeeze(-0.01, extra_pair=extra)
+            self.assertTrue(all(math.isfinite(a[k]) for k in ("vx", "vy", "vz")))
+            closing = 0.5 * (a["vx"] - b["vx"])
+            print(f"overlap eps -0.01, floor {floor:.0e}: U1/U0 {closing:.6e}, exact at the floor "
+                  f"{squeeze_exact(floor):.6e}")
+            self.assertAlmostEqual(closing / squeeze_exact(floor), 1.0, delta=0.02, msg=f"floor {floor}")
+            for atom in (a, b):
+                self.assertLess(abs(atom["vy"]) + abs(atom["vz"]), 1e-9)
 
     def test_held_pair_is_not_driven_into_overlap(self):
         # An overlapping pair (eps = -0.01, below the gap floor 1e-6) in pure strain along its axis, with the
