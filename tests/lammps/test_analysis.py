@@ -39,6 +39,62 @@ def run_tool(args, cwd):
     return proc.stdout
 
 
+def parse_stats(out):
+    """{component: dict(D_vacf, D_msd, v2, T_L)} from the tool's D_ lines."""
+    stats = {}
+    for name in ("y", "z"):
+        m = re.search(rf"^D_{name}\s+VACF\s+(\S+)\s+MSD\s+(\S+)\s+\(<V_{name}\^2>\s+(\S+),\s+T_L\s+([^)\s]+)\)",
+                      out, re.M)
+        stats[name] = dict(zip(("D_vacf", "D_msd", "v2", "T_L"), map(float, m.groups())))
+    return stats
+
+
+def estimate(frames, h):
+    """The estimators of eq. 79-84 as the tool's docstring states them, written out here with the standard
+    library: frames is a list of per-frame lists of (y, z, vy, vz) (unwrapped positions). Per component:
+    V less its mean over the run; rho(k) = <V(t) V(t+k)> / <V^2> over particles and origins; T_L = trapezoid
+    of rho up to tc; D_vacf = <V^2> T_L; D_msd = half the least-squares slope of MSD(tau) over [t1, t2];
+    lags up to half the run, t1 = tc = 0.2 and t2 = 1.0 of that window."""
+    nf, n = len(frames), len(frames[0])
+    max_lag = (nf - 1) // 2
+    kc = max(1, int(round(0.2 * max_lag)))
+    out = {}
+    for name, ip, iv in (("y", 0, 2), ("z", 1, 3)):
+        mean = sum(row[iv] for fr in frames for row in fr) / (nf * n)
+        v = [[row[iv] - mean for row in fr] for fr in frames]
+        c = []
+        for k in range(kc + 1):
+            c.append(sum(a * b for f in range(nf - k) for a, b in zip(v[f], v[f + k])) / ((nf - k) * n))
+        rho = [ck / c[0] for ck in c]
+        t_l = h * (sum(rho) - 0.5 * (rho[0] + rho[-1]))
+        taus, msds = [], []
+        for k in range(kc, max_lag + 1):
+            acc = 0.0
+            for f in range(nf - k):
+                acc += sum((a[ip] - b[ip]) ** 2 for a, b in zip(frames[f + k], frames[f]))
+            taus.append(k * h)
+            msds.append(acc / ((nf - k) * n))
+        tm, mm = sum(taus) / len(taus), sum(msds) / len(msds)
+        slope = (sum((t - tm) * (m - mm) for t, m in zip(taus, msds)) / sum((t - tm) ** 2 for t in taus))
+        out[name] = dict(D_vacf=c[0] * t_l, D_msd=slope / 2.0, v2=c[0], T_L=t_l)
+    return out
+
+
+def read_frames(path):
+    """(y, z, vy, vz) rows of every frame of a LAMMPS text dump, read here (not by MDAnalysis)."""
+    frames = []
+    with open(path) as fh:
+        snaps = fh.read().split("ITEM: TIMESTEP")[1:]
+    for snap in snaps:
+        lines = snap.splitlines()
+        k = next(i for i, w in enumerate(lines) if w.startswith("ITEM: ATOMS"))
+        cols = lines[k].split()[2:]
+        rows = [dict(zip(cols, map(float, r.split()))) for r in lines[k + 1:] if r.strip()]
+        rows.sort(key=lambda r: r["id"])
+        frames.append([(r["yu"], r["zu"], r["vy"], r["vz"]) for r in rows])
+    return frames
+
+
 def parse_d(out):
     d = {}
     for name in ("y", "z"):
@@ -58,7 +114,8 @@ D_TRUE = V2 * (H / 2.0) / math.tanh(H / (2.0 * T))
 TOL_VACF, TOL_MSD = 0.17, 0.32
 
 
-def write_synthetic(path, seed=12345):
+def write_synthetic(path, seed=12345, np_=NP, nf=NF):
+    NP, NF = np_, nf
     rng = random.Random(seed)
     r = math.exp(-H / T)
     s = math.sqrt(V2 * (1.0 - r * r))
@@ -97,8 +154,33 @@ class Synthetic(unittest.TestCase):
             self.assertLess(abs(d_vacf / D_TRUE - 1.0), TOL_VACF, f"D_{name} from the VACF: {d_vacf}")
             self.assertLess(abs(d_msd / D_TRUE - 1.0), TOL_MSD, f"D_{name} from the MSD: {d_msd}")
         self.assertIn("a 0.5", out)   # radius column read
+        # the numbers behind the figures: <V^2> -> V2 (4 sd of the sample variance of this OU run: the
+        # V^2 correlation r^(2k) gives sd^2 = 2 V2^2 coth(h/T) / (NF NP), sd 0.64 %: bound 3 %), and the
+        # integral T_L -> the trapezoid of exp(-t/T) on the h grid, D_TRUE / V2 (statistical error as D_VACF)
+        stats = parse_stats(out)
+        for name in ("y", "z"):
+            self.assertLess(abs(stats[name]["v2"] / V2 - 1.0), 0.03, f"<V_{name}^2>: {stats[name]['v2']}")
+            self.assertLess(abs(stats[name]["T_L"] / (D_TRUE / V2) - 1.0), TOL_VACF, f"T_L{name}")
+            self.assertAlmostEqual(stats[name]["D_vacf"], stats[name]["v2"] * stats[name]["T_L"],
+                                   delta=1e-5 * stats[name]["D_vacf"])
         for png in ("ou_vacf.png", "ou_msd.png", "ou_gxy.png"):
             self.assertGreater(os.path.getsize(os.path.join(work, png)), 1000)
+
+    def test_estimators_against_a_second_implementation(self):
+        # a small OU trajectory (20 spheres, 201 frames): the tool (MDAnalysis reader, numpy) against the
+        # estimators written out in this file on the same dump, read here. Differences: float32 storage in
+        # MDAnalysis (1e-7 relative of positions up to 1e2: 1e-5 absolute, MSD of order 10) and 6 printed
+        # digits: bound 1e-4 relative.
+        need_tool()
+        work = tempfile.mkdtemp(prefix="fcmana-")
+        path = os.path.join(work, "small.dump")
+        write_synthetic(path, seed=99, np_=20, nf=201)
+        out = run_tool(["small.dump", "--dt", str(H), "--out", "small"], work)
+        got, want = parse_stats(out), estimate(read_frames(path), H)
+        for name in ("y", "z"):
+            for key in ("v2", "T_L", "D_vacf", "D_msd"):
+                print(f"{key}_{name}: tool {got[name][key]:.6g}, written out here {want[name][key]:.6g}")
+                self.assertAlmostEqual(got[name][key] / want[name][key], 1.0, delta=1e-4, msg=f"{key}_{name}")
 
 
 class PairDistribution(unittest.TestCase):
@@ -184,7 +266,21 @@ for p, v in zip(ts.positions, ts.velocities):
         print(out)
         self.assertIn("dt 0.01", out)
         self.assertIn("a 1", out)
-        parse_d(out)
+        # the numbers behind the figures: D, <V^2>, T_L from the dump by the estimators written out here
+        # (bound 1e-4 relative as above), and the mean bulk stress from the log's own thermo table
+        got, want = parse_stats(out), estimate(read_frames(run.path("out.dump")), 0.01)
+        for name in ("y", "z"):
+            for key in ("v2", "T_L", "D_vacf", "D_msd"):
+                self.assertAlmostEqual(got[name][key], want[name][key], delta=1e-4 * abs(want[name][key]) + 1e-12,
+                                       msg=f"{key}_{name}")
+        rows = run.thermo()
+        self.assertEqual(len(rows), 21)
+        mean = [sum(r[f"f_hydro[{k}]"] for r in rows) / len(rows) for k in range(3, 9)]
+        printed = [float(w) for w in out.split("mean bulk stress (xx yy zz xy xz yz):")[1].split()[:6]]
+        scale = max(abs(m) for m in mean)
+        self.assertGreater(scale, 0.0)
+        for k, (p, m) in enumerate(zip(printed, mean)):
+            self.assertAlmostEqual(p, m, delta=1e-5 * scale, msg=f"stress component {k}")
         for png in ("shear_vacf.png", "shear_msd.png", "shear_stress.png"):
             self.assertGreater(os.path.getsize(run.path(png)), 1000)
 
