@@ -52,8 +52,6 @@ Result run(const Case &c, double a_over_dx, double truncation, double tol, bool 
   const int ng = grid_size(c, a_over_dx);
   o.grid[0] = o.grid[1] = o.grid[2] = ng;
   o.truncation = truncation;
-  o.tolerance = tol;
-  o.max_iterations = 500;
   o.fft_effort = fcm::PlanEffort::Measure;
   fcm::FcmMobility mob(MPI_COMM_WORLD, o);
   fcm::PeriodicBox box;
@@ -66,7 +64,7 @@ Result run(const Case &c, double a_over_dx, double truncation, double tol, bool 
   MPI_Barrier(MPI_COMM_WORLD);
   const double t0 = MPI_Wtime();
   mob.set_configuration(box, c.n, c.x.data(), c.radius.data());
-  r.rep = fcm::solve_mobility(mob, pb, {r.s.data(), r.v.data(), r.w.data()}, true);
+  r.rep = fcm::solve_mobility(mob, pb, {r.s.data(), r.v.data(), r.w.data()}, true, {tol, 500});
   r.seconds = MPI_Wtime() - t0;
   return r;
 }

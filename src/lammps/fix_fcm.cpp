@@ -107,11 +107,11 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       iarg += 4;
     } else if (key == "tol") {
       need(1, "tol");
-      options->mobility.tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      options->pcg.tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "maxiter") {
       need(1, "maxiter");
-      options->mobility.max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      options->pcg.max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "truncation") {
       need(1, "truncation");
@@ -471,7 +471,7 @@ void FixFCM::solve(Mode mode)
         "Fix fcm: the {} PCG did not converge in {} iterations at step {} (residual {:.3g}, "
         "tolerance {:.3g}); raise maxiter or tol",
         solver->plan().lubrication ? "lubrication-coupled (eq. 48-57)" : "stresslet (eq. 33)",
-        report.iterations, update->ntimestep, report.residual, options->mobility.tolerance);
+        report.iterations, update->ntimestep, report.residual, options->pcg.tolerance);
     if (converge_error) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   }
@@ -562,7 +562,7 @@ void FixFCM::log_setup() const
       "(at most {} iterations), integrator {}, imposed flow: {}\n  solving:",
       gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs, solver->smallest_resolution(),
       solver->largest_resolution(), o.truncation, solver->mobility().spreader().stencil_points(),
-      split_text, mu_user, o.tolerance, o.max_iterations,
+      split_text, mu_user, options->pcg.tolerance, options->pcg.max_iterations,
       order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
   if (plan.forces) text += " force monopoles,";
   if (plan.torques) text += " torque dipoles,";

@@ -55,15 +55,18 @@ inline fcm::PeriodicBox cube(double l)
   return b;
 }
 
-inline fcm::FcmOptions options(int nx, int ny, int nz, double truncation = 5.0, double tol = 1e-10)
+inline fcm::FcmOptions options(int nx, int ny, int nz, double truncation = 5.0)
 {
   fcm::FcmOptions o;
   o.grid[0] = nx, o.grid[1] = ny, o.grid[2] = nz;
   o.truncation = truncation;
-  o.tolerance = tol;
-  o.max_iterations = 200;
   o.fft_effort = fcm::PlanEffort::Estimate;
   return o;
+}
+
+inline fcm::CgOptions pcg(double tol = 1e-10)
+{
+  return {tol, 200};
 }
 
 inline std::vector<double> random_vector(size_t n, unsigned seed)

@@ -77,7 +77,7 @@ TEST(EnvelopeSplit, SameSolveAsTheUnsplitEnvelopes)
     box.xy = tilt;
     const auto s = random_suspension(20, 0.6, 0.9, box, 17);
     const int n = s.n();
-    auto o = options(60, 60, 60, 5.0, 1e-10);
+    auto o = options(60, 60, 60, 5.0);
     std::vector<std::vector<double>> v(2), w(2), st(2);
     double filter = 0.0;
     for (int split = 0; split < 2; split++) {
@@ -91,7 +91,7 @@ TEST(EnvelopeSplit, SameSolveAsTheUnsplitEnvelopes)
       pb.force = f.data(), pb.torque = t.data(), pb.radius = s.radius.data();
       pb.imposed_strain[2] = 0.5;
       v[split].resize(3 * n), w[split].resize(3 * n), st[split].assign(5 * n, 0.0);
-      fcm::solve_mobility(mob, pb, {st[split].data(), v[split].data(), w[split].data()}, true);
+      fcm::solve_mobility(mob, pb, {st[split].data(), v[split].data(), w[split].data()}, true, pcg(1e-10));
     }
     const double sd2 = std::pow(fcm::sigma_dipole(0.6), 2);
     EXPECT_GT(filter, 0.3 * sd2);

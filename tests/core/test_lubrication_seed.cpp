@@ -42,7 +42,7 @@ PairRun solve_pair(double eps, const double *force, const double strain[5], doub
 {
   const double c = 0.5 * l, h = 1.0 + 0.5 * eps;
   const std::vector<double> x = {c - h, c, c, c + h, c, c}, radius = {1.0, 1.0};
-  auto o = options(72, 72, 72, 5.0, 1e-8);
+  auto o = options(72, 72, 72, 5.0);
   fcm::FcmMobility m(MPI_COMM_SELF, o);
   m.set_configuration(cube(l), 2, x.data(), radius.data());
   const double sep[3] = {2.0 * h, 0.0, 0.0};
@@ -55,7 +55,7 @@ PairRun solve_pair(double eps, const double *force, const double strain[5], doub
   PairRun r;
   r.s.resize(10), r.s_tot.assign(10, 0.0), r.v.assign(6, 0.0), r.w.assign(6, 0.0);
   r.rep = fcm::solve_lubricated(m, pb, pairs, {r.s.data(), r.s_tot.data(), r.v.data(), r.w.data()},
-                                true);
+                                true, pcg(1e-8));
   return r;
 }
 
@@ -184,7 +184,7 @@ TEST(SeedSection4, SevenSphereChainInAnUnboundedFluid)
     std::vector<double> xp(x), radius(7, 1.0);
     for (int k = 0; k < 7; k++)
       for (int d = 0; d < 3; d++) xp[3 * k + d] += c;
-    fcm::FcmMobility m(MPI_COMM_SELF, options(3 * cells[b], 3 * cells[b], 3 * cells[b], 5.0, 1e-10));
+    fcm::FcmMobility m(MPI_COMM_SELF, options(3 * cells[b], 3 * cells[b], 3 * cells[b], 5.0));
     m.set_configuration(cube(l), 7, xp.data(), radius.data());
     fcm::LubricationPairs pairs;
     for (int k = 0; k + 1 < 7; k++) {
@@ -196,7 +196,7 @@ TEST(SeedSection4, SevenSphereChainInAnUnboundedFluid)
     pb.force = f.data(), pb.radius = radius.data();
     std::vector<double> sp(35), s_tot(35, 0.0), vp(21, 0.0), wp(21, 0.0);
     const fcm::SolveReport rep =
-        fcm::solve_lubricated(m, pb, pairs, {sp.data(), s_tot.data(), vp.data(), wp.data()}, true);
+        fcm::solve_lubricated(m, pb, pairs, {sp.data(), s_tot.data(), vp.data(), wp.data()}, true, pcg(1e-10));
     EXPECT_TRUE(rep.converged);
     for (int k = 0; k < 7; k++) {
       dv_box[b].push_back((vp[3 * k + 2] - vp[11]) - (v[3 * k + 2] - v[11]));

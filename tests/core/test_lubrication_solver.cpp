@@ -99,7 +99,7 @@ TEST(LubricationSolver, MatchesDenseSolveOfTheResistanceProblem)
   const fcm::PeriodicBox box = cube(10.0);
   const auto s = random_suspension(6, 0.8, 1.2, box, 17);
   const int n = s.n(), dof = 11 * n;
-  fcm::FcmMobility m(MPI_COMM_SELF, options(32, 32, 32, 5.0, 1e-13));
+  fcm::FcmMobility m(MPI_COMM_SELF, options(32, 32, 32, 5.0));
   m.set_configuration(box, n, s.x.data(), s.radius.data());
 
   // dense grand mobility: (F, T, S) -> (V, Omega, E), per particle blocks of 11
@@ -170,7 +170,7 @@ TEST(LubricationSolver, MatchesDenseSolveOfTheResistanceProblem)
 
   std::vector<double> s_out(5 * n), s_tot(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
   const fcm::SolveReport rep = fcm::solve_lubricated(
-      m, pb, pairs, {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
+      m, pb, pairs, {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true, pcg(1e-13));
   EXPECT_TRUE(rep.converged);
   double gscale = gamma.cwiseAbs().maxCoeff(), sscale = stress.cwiseAbs().maxCoeff(), gerr = 0,
          serr = 0;
@@ -191,7 +191,7 @@ TEST(LubricationSolver, MatchesDenseSolveOfTheResistanceProblem)
   // warm start from the solution: converges at once to the same answer
   std::vector<double> s_out2(5 * n);
   const fcm::SolveReport again = fcm::solve_lubricated(
-      m, pb, pairs, {s_out2.data(), s_tot.data(), vel.data(), omg.data()}, true);
+      m, pb, pairs, {s_out2.data(), s_tot.data(), vel.data(), omg.data()}, true, pcg(1e-13));
   EXPECT_LE(again.iterations, 2);
   for (int q = 0; q < 5 * n; q++) EXPECT_NEAR(s_out2[q], s_out[q], 1e-7 * sscale);
 }
@@ -201,7 +201,7 @@ TEST(LubricationSolver, WithoutPairsItIsTheStressletSolve)
   const fcm::PeriodicBox box = cube(10.0);
   const auto s = random_suspension(10, 0.8, 1.2, box, 19);
   const int n = s.n();
-  fcm::FcmMobility m(MPI_COMM_SELF, options(32, 32, 32, 5.0, 1e-10));
+  fcm::FcmMobility m(MPI_COMM_SELF, options(32, 32, 32, 5.0));
   m.set_configuration(box, n, s.x.data(), s.radius.data());
   const auto force = random_vector(3 * n, 41);
   fcm::MobilityProblem pb;
@@ -209,8 +209,8 @@ TEST(LubricationSolver, WithoutPairsItIsTheStressletSolve)
   pb.imposed_strain[2] = 0.4;
   std::vector<double> s1(5 * n, 0.0), v1(3 * n), w1(3 * n), s2(5 * n), d2(5 * n, 0.0), v2(3 * n),
       w2(3 * n);
-  fcm::solve_mobility(m, pb, {s1.data(), v1.data(), w1.data()}, true);
-  fcm::solve_lubricated(m, pb, {}, {s2.data(), d2.data(), v2.data(), w2.data()}, true);
+  fcm::solve_mobility(m, pb, {s1.data(), v1.data(), w1.data()}, true, pcg(1e-10));
+  fcm::solve_lubricated(m, pb, {}, {s2.data(), d2.data(), v2.data(), w2.data()}, true, pcg(1e-10));
   for (int q = 0; q < 3 * n; q++) EXPECT_EQ(v1[q], v2[q]);
   for (int q = 0; q < 5 * n; q++) EXPECT_EQ(s1[q], s2[q]);
 }
@@ -263,7 +263,7 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
                                  c + r01 * d01[2] + r12 * d12[2]},
                             radius = {1.0, 1.0, 1.0};
   const int n = 3;
-  fcm::FcmMobility m(MPI_COMM_WORLD, options(36, 36, 36, 5.0, 1e-13));
+  fcm::FcmMobility m(MPI_COMM_WORLD, options(36, 36, 36, 5.0));
   m.set_configuration(box, n, x.data(), radius.data());
   const Eigen::MatrixXd grand = dense_grand_mobility(m);
 
@@ -336,7 +336,7 @@ TEST(LubricationSolver, HeldPairMatchesDenseSolveWithTheFlowShift)
   std::vector<double> s_out(5 * n), s_tot(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
   const fcm::SolveReport rep =
       fcm::solve_lubricated(m, pb, rank_share(pairs, MPI_COMM_WORLD),
-                            {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true);
+                            {s_out.data(), s_tot.data(), vel.data(), omg.data()}, true, pcg(1e-13));
   EXPECT_TRUE(rep.converged);
   const double gscale = gamma.cwiseAbs().maxCoeff(), sscale = stress.cwiseAbs().maxCoeff();
   double gerr = 0, serr = 0, rel01 = 0, rel01_dense = 0;
@@ -366,7 +366,7 @@ TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
 {
   const double floor = 1e-6, eps = -0.01, l = 24.0, c = 12.0, h = 1.0 + 0.5 * eps;
   const std::vector<double> x = {c - h, c, c, c + h, c, c}, radius = {1.0, 1.0};
-  fcm::FcmMobility m(MPI_COMM_WORLD, options(72, 72, 72, 5.0, 1e-10));
+  fcm::FcmMobility m(MPI_COMM_WORLD, options(72, 72, 72, 5.0));
   m.set_configuration(cube(l), 2, x.data(), radius.data());
   const fcm::LubricationModel model = equal_sphere_model(floor);
   const double grad[9] = {1.0, 0, 0, 0, -0.5, 0, 0, 0, -0.5};
@@ -385,7 +385,7 @@ TEST(LubricationSolver, HeldPairInStrainMovesAsTheExactPairAtTheFloor)
     std::vector<double> s(10), s_tot(10, 0.0), v(6, 0.0), w(6, 0.0);
     const fcm::SolveReport rep =
         fcm::solve_lubricated(m, pb, rank_share(pairs, MPI_COMM_WORLD),
-                              {s.data(), s_tot.data(), v.data(), w.data()}, true);
+                              {s.data(), s_tot.data(), v.data(), w.data()}, true, pcg(1e-10));
     EXPECT_TRUE(rep.converged);
     closing[shifted] = (v[3] - v[0]) + grad[0] * sep[0];
   }
@@ -447,13 +447,13 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
   std::vector<double> out[2][4];
   fcm::SolveReport rep[2];
   for (int run = 0; run < 2; run++) {
-    fcm::FcmMobility m(run == 0 ? MPI_COMM_SELF : MPI_COMM_WORLD, options(30, 30, 30, 5.0, 1e-10));
+    fcm::FcmMobility m(run == 0 ? MPI_COMM_SELF : MPI_COMM_WORLD, options(30, 30, 30, 5.0));
     m.set_configuration(box, n, s.x.data(), s.radius.data());
     out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
         out[run][3].assign(3 * n, 0.0);
     rep[run] = fcm::solve_lubricated(
         m, pb, run == 0 ? pairs : share,
-        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true);
+        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true, pcg(1e-10));
     EXPECT_TRUE(rep[run].converged);
   }
   EXPECT_EQ(rep[0].iterations, rep[1].iterations);

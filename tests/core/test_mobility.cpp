@@ -90,7 +90,7 @@ TEST(Mobility, SingleSphereRotationPeriodicCorrection)
 TEST(Mobility, IsolatedSphereStressletIsTwentyThirdsPiMuA3E)
 {
   const double a = 1.0, l = 20.0, mu = 0.9;
-  auto o = options(60, 60, 60, 5.0, 1e-12);
+  auto o = options(60, 60, 60, 5.0);
   o.viscosity = mu;
   fcm::FcmMobility m(MPI_COMM_WORLD, o);
   const double x[3] = {3.3, 7.1, 12.9}, r[1] = {a};
@@ -101,7 +101,7 @@ TEST(Mobility, IsolatedSphereStressletIsTwentyThirdsPiMuA3E)
   fcm::tensor_to_basis(e_tensor, pb.imposed_strain);
   pb.radius = r;
   double s[5] = {0, 0, 0, 0, 0}, v[3], w[3];
-  const fcm::SolveReport rep = fcm::solve_mobility(m, pb, {s, v, w}, true);
+  const fcm::SolveReport rep = fcm::solve_mobility(m, pb, {s, v, w}, true, pcg(1e-12));
   EXPECT_TRUE(rep.converged);
   EXPECT_LE(rep.iterations, 5);    // the exact dilute preconditioner; images couple the 5 modes
   double s_tensor[9];
@@ -197,7 +197,7 @@ struct Answer {
 };
 
 Answer solve(MPI_Comm comm, const fcm::PeriodicBox &box, const Suspension &s,
-             const fcm::FcmOptions &o, const double strain[5])
+             const fcm::FcmOptions &o, const double strain[5], const fcm::CgOptions &cg = pcg())
 {
   const int n = s.n();
   fcm::FcmMobility m(comm, o);
@@ -208,7 +208,7 @@ Answer solve(MPI_Comm comm, const fcm::PeriodicBox &box, const Suspension &s,
   for (int c = 0; c < 5; c++) pb.imposed_strain[c] = strain[c];
   Answer a;
   a.v.resize(3 * n), a.w.resize(3 * n), a.s.assign(5 * n, 0.0);
-  a.rep = fcm::solve_mobility(m, pb, {a.s.data(), a.v.data(), a.w.data()}, true);
+  a.rep = fcm::solve_mobility(m, pb, {a.s.data(), a.v.data(), a.w.data()}, true, cg);
   return a;
 }
 
@@ -232,7 +232,7 @@ TEST(Mobility, BoxFlipChangesNothingBeyondTheResolution)
     box.xy = 4.0;
     const auto s = random_suspension(20, 0.6, 0.9, box, 5);
     const double strain[5] = {0.0, 0.0, 0.5, 0.0, 0.0};
-    const auto o = options(n, n, n, 5.0, 1e-10);
+    const auto o = options(n, n, n, 5.0);
     const Answer before = solve(MPI_COMM_WORLD, box, s, o, strain);
     box.xy -= box.lx;
     const Answer after = solve(MPI_COMM_WORLD, box, s, o, strain);
@@ -253,7 +253,7 @@ TEST(Mobility, TranslationInvariance)
   const fcm::PeriodicBox box = cube(10.0);
   const auto s = random_suspension(20, 0.6, 0.9, box, 7);
   const double strain[5] = {0.3, 0.0, 0.0, 0.2, 0.0};
-  const auto o = options(40, 40, 40, 5.0, 1e-10);
+  const auto o = options(40, 40, 40, 5.0);
   const Answer ref = solve(MPI_COMM_WORLD, box, s, o, strain);
   auto moved = s;
   for (int q = 0; q < s.n(); q++)
@@ -274,7 +274,7 @@ TEST(Mobility, RankCountDoesNotChangeTheAnswer)
   box.xy = 2.5, box.yz = -1.0;
   const auto s = random_suspension(25, 0.5, 0.9, box, 9);
   const double strain[5] = {0.1, 0.2, 0.3, -0.2, 0.1};
-  const auto o = options(30, 28, 33, 5.0, 1e-10);
+  const auto o = options(30, 28, 33, 5.0);
   const Answer serial = solve(MPI_COMM_SELF, box, s, o, strain);
   const Answer parallel = solve(MPI_COMM_WORLD, box, s, o, strain);
   EXPECT_EQ(serial.rep.iterations, parallel.rep.iterations);
@@ -288,8 +288,8 @@ TEST(Mobility, PcgConvergesOnADenseBidisperseSuspension)
   const fcm::PeriodicBox box = cube(12.0);
   const auto s = random_suspension(120, 0.5, 1.0, box, 13, 0.1);    // phi ~ 0.2, size ratio 2
   const double strain[5] = {0.0, 0.0, 1.0, 0.0, 0.0};
-  auto o = options(36, 36, 36, 5.0, 1e-6);
-  const Answer a = solve(MPI_COMM_WORLD, box, s, o, strain);
+  auto o = options(36, 36, 36, 5.0);
+  const Answer a = solve(MPI_COMM_WORLD, box, s, o, strain, pcg(1e-6));
   EXPECT_TRUE(a.rep.converged);
   EXPECT_LT(a.rep.iterations, 30);
   std::printf("[ pcg ] 120 spheres, size ratio 2: %d iterations to %.1e\n", a.rep.iterations,
@@ -305,8 +305,8 @@ TEST(Mobility, DumbInputs)
   EXPECT_THROW(fcm::FcmMobility(MPI_COMM_SELF, o), std::invalid_argument);
   o = options(16, 16, 16, 1.0);
   EXPECT_THROW(fcm::FcmMobility(MPI_COMM_SELF, o), std::invalid_argument);
-  o = options(16, 16, 16, 4.0, 0.0);
-  EXPECT_THROW(fcm::FcmMobility(MPI_COMM_SELF, o), std::invalid_argument);
+  EXPECT_THROW(pcg(0.0).validate(), std::invalid_argument);
+  EXPECT_THROW(fcm::CgOptions({1e-4, 0}).validate(), std::invalid_argument);
 
   fcm::FcmMobility m(MPI_COMM_SELF, options(16, 16, 16));
   const double x[3] = {1, 1, 1}, bad[1] = {0.0};
@@ -319,7 +319,8 @@ TEST(Mobility, DumbInputs)
   // no particles: nothing to do, nothing breaks
   m.set_configuration(cube(4.0), 0, nullptr, nullptr);
   fcm::MobilityProblem pb;
-  const fcm::SolveReport rep = fcm::solve_mobility(m, pb, {nullptr, nullptr, nullptr}, true);
+  const fcm::SolveReport rep =
+      fcm::solve_mobility(m, pb, {nullptr, nullptr, nullptr}, true, pcg());
   EXPECT_EQ(rep.applies, 0);
 
   // a particle outside the cell is its periodic image
@@ -339,14 +340,14 @@ TEST(Mobility, StencilWiderThanTheCell)
 {
   const double a = 1.0, l = 2.4;    // 2 x 5 sigma_M = 5.6 a > l
   const double f[3] = {0.3, -0.2, 1.0};
-  auto o = options(8, 8, 8, 5.0, 1e-12);
+  auto o = options(8, 8, 8, 5.0);
   fcm::FcmMobility one(MPI_COMM_WORLD, o);
   const double x1[3] = {0.3, 1.1, 2.0}, r1[1] = {a};
   one.set_configuration(cube(l), 1, x1, r1);
   double v1[3];
   one.apply({f, nullptr, nullptr}, {v1, nullptr, nullptr});
 
-  fcm::FcmMobility eight(MPI_COMM_WORLD, options(16, 16, 16, 5.0, 1e-12));
+  fcm::FcmMobility eight(MPI_COMM_WORLD, options(16, 16, 16, 5.0));
   std::vector<double> x8, r8(8, a), f8, v8(24);
   for (int i = 0; i < 8; i++) {
     const double shift[3] = {l * (i & 1), l * ((i >> 1) & 1), l * ((i >> 2) & 1)};

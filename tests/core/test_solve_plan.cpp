@@ -24,14 +24,14 @@ struct Solved {
 Solved solve(const Suspension &su, const double *f, const double *t, const double e[5])
 {
   const int n = su.n();
-  fcm::FcmMobility m(MPI_COMM_WORLD, options(40, 40, 40, 5.0, 1e-10));
+  fcm::FcmMobility m(MPI_COMM_WORLD, options(40, 40, 40, 5.0));
   m.set_configuration(su.box, n, su.x.data(), su.radius.data());
   fcm::MobilityProblem pb;
   pb.force = f, pb.torque = t, pb.radius = su.radius.data();
   std::copy(e, e + 5, pb.imposed_strain);
   Solved r;
   r.v.resize(3 * n), r.w.resize(3 * n), r.s.assign(5 * n, 0.0);
-  r.rep = fcm::solve_mobility(m, pb, {r.s.data(), r.v.data(), r.w.data()}, true);
+  r.rep = fcm::solve_mobility(m, pb, {r.s.data(), r.v.data(), r.w.data()}, true, pcg(1e-10));
   return r;
 }
 

@@ -116,7 +116,8 @@ TEST(PreconditionedCg, SolvesADenseSpdSystem)
 TEST(SuspensionSolver, BulkStressOfOneSphereIsTheDiluteLimit)
 {
   fcm::SuspensionOptions o;
-  o.mobility = options(64, 64, 64, 5.0, 1e-8);
+  o.mobility = options(64, 64, 64, 5.0);
+  o.pcg = pcg(1e-8);
   fcm::SuspensionSolver solver(MPI_COMM_WORLD, o);
   const fcm::PeriodicBox box = cube(20.0);
   const double x[3] = {1.3, -2.1, 0.7}, a = 1.0, f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
@@ -175,18 +176,19 @@ TEST(SuspensionSolver, IsTheLubricatedSolveWithTheImposedFlow)
     all.first.push_back(pairs.first[p]), all.second.push_back(pairs.second[p]);
     all.correction.push_back(model.correction(1.0, 1.0, pairs.separation.data() + 3 * p, 1.0));
   }
-  fcm::FcmMobility m(MPI_COMM_SELF, options(36, 36, 36, 5.0, 1e-11));
+  fcm::FcmMobility m(MPI_COMM_SELF, options(36, 36, 36, 5.0));
   m.set_configuration(box, n, s.x.data(), s.radius.data());
   fcm::MobilityProblem pb;
   pb.force = force.data(), pb.torque = torque.data(), pb.radius = s.radius.data();
   flow.strain_rate(pb.imposed_strain);
   std::vector<double> st(5 * n), dip(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
   ASSERT_TRUE(
-      fcm::solve_lubricated(m, pb, all, {st.data(), dip.data(), vel.data(), omg.data()}, true)
+      fcm::solve_lubricated(m, pb, all, {st.data(), dip.data(), vel.data(), omg.data()}, true, pcg(1e-11))
           .converged);
 
   fcm::SuspensionOptions o;
-  o.mobility = options(36, 36, 36, 5.0, 1e-11);
+  o.mobility = options(36, 36, 36, 5.0);
+  o.pcg = pcg(1e-11);
   fcm::SuspensionSolver solver(MPI_COMM_WORLD, o);
   solver.with_lubrication(table, 1e-6);
   EXPECT_TRUE(solver.prepare(box, spheres, flow, pairs).lubrication);

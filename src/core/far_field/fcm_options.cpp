@@ -13,9 +13,6 @@ void FcmOptions::validate() const
     if (grid[d] < 4) throw std::invalid_argument("the grid needs at least 4 points per side");
   if (!(truncation >= 2.0) || !std::isfinite(truncation))
     throw std::invalid_argument("the envelope truncation must be at least 2 sigma");
-  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-    throw std::invalid_argument("the PCG tolerance must be positive");
-  if (max_iterations < 1) throw std::invalid_argument("the PCG iteration limit must be at least 1");
 }
 
 }    // namespace fcm

@@ -1,6 +1,7 @@
-/* Every knob of the FCM mobility solve, with its default, in one place. The adapters fill it from their
-   keywords; validate() is the only check. The three accuracy knobs are the grid spacing (through grid),
-   the envelope truncation and the PCG tolerance (bench/ measures their error against run time). */
+/* Every knob of the FCM mobility operator, with its default, in one place (the PCG's own are CgOptions,
+   preconditioned_cg.h). The adapters fill it from their keywords; validate() is the only check. The three
+   accuracy knobs are the grid spacing (through grid), the envelope truncation and the PCG tolerance
+   (bench/ measures their error against run time). */
 
 #ifndef FCM_OPTIONS_H
 #define FCM_OPTIONS_H
@@ -13,8 +14,6 @@ struct FcmOptions {
   double viscosity = 1.0;       // mu, in force-consistent units (see fix fcm's doc page)
   int grid[3] = {0, 0, 0};      // nx, ny, nz
   double truncation = 5.0;      // stencil half-width in sigma_M (eq. 6)
-  double tolerance = 1.0e-4;    // PCG: RMS residual strain rate / the scene's strain-rate scale
-  int max_iterations = 500;     // PCG iteration limit (dense lubricated cold starts need 100-250)
   bool envelope_split =
       true;    // spread narrower Gaussians, filter in Fourier space (envelope_split.h)
   PlanEffort fft_effort = PlanEffort::Measure;

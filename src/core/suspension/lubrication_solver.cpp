@@ -174,7 +174,7 @@ namespace {
 
 SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
                              const LubricationPairs &pairs, const LubricatedSolution &sol,
-                             bool constrain)
+                             bool constrain, const CgOptions &pcg)
 {
   const int n = mobility.particles();
   // particles with neighbours (on any rank) carry the F_lub unknowns
@@ -188,7 +188,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
         return c != 0;
       })) {
     const SolveReport rep = solve_mobility(
-        mobility, problem, {sol.fcm_dipole, sol.velocity, sol.angular_velocity}, constrain);
+        mobility, problem, {sol.fcm_dipole, sol.velocity, sol.angular_velocity}, constrain, pcg);
     std::copy(sol.fcm_dipole, sol.fcm_dipole + 5 * n, sol.stresslet);
     return rep;
   }
@@ -250,8 +250,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
 
   system.gamma_all = gamma_fcm;
   system.gamma_paired = psi0;
-  const CgReport cg = conjugate_gradients(
-      system, x, r, {mobility.options().tolerance, mobility.options().max_iterations});
+  const CgReport cg = conjugate_gradients(system, x, r, pcg);
   std::copy(x.begin() + nf, x.end(), sol.fcm_dipole);
   SolveReport rep;
   rep.strain_scale = strain_scale;

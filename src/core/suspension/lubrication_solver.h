@@ -56,7 +56,7 @@ struct LubricatedSolution {
 // the S_tot unknowns (S_tot = 0).
 SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
                              const LubricationPairs &pairs, const LubricatedSolution &solution,
-                             bool constrain_stresslets);
+                             bool constrain_stresslets, const CgOptions &pcg);
 
 }    // namespace fcm
 

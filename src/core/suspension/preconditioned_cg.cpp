@@ -1,8 +1,17 @@
 #include "preconditioned_cg.h"
 
+#include <cmath>
 #include <cstddef>
+#include <stdexcept>
 
 namespace fcm {
+
+void CgOptions::validate() const
+{
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+    throw std::invalid_argument("the PCG tolerance must be positive");
+  if (max_iterations < 1) throw std::invalid_argument("the PCG iteration limit must be at least 1");
+}
 
 double CgSystem::dot(const Vec &a, const Vec &b) const
 {

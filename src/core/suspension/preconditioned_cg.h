@@ -13,9 +13,12 @@
 
 namespace fcm {
 
+// The solve's own knobs, apart from the operator's (FcmOptions).
 struct CgOptions {
-  double tolerance = 1.0e-4;    // on CgSystem::residual_norm
-  int max_iterations = 500;
+  double tolerance = 1.0e-4;    // on CgSystem::residual_norm (the scene's relative residual)
+  int max_iterations = 500;     // dense lubricated cold starts need 100-250
+  // Throws std::invalid_argument naming the offending option.
+  void validate() const;
 };
 
 struct CgReport {

@@ -72,7 +72,8 @@ namespace {
 }    // namespace
 
 SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &pb,
-                           const MobilitySolution &sol, bool constrain_stresslets)
+                           const MobilitySolution &sol, bool constrain_stresslets,
+                           const CgOptions &pcg)
 {
   const int n = mobility.particles();
   const double mu = mobility.options().viscosity;
@@ -100,8 +101,7 @@ SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &pb,
 
   StressletSystem system(mobility, pb, sol, rep.strain_scale);
   std::vector<double> s(sol.stresslet, sol.stresslet + 5 * size_t(n));
-  const CgReport cg = conjugate_gradients(
-      system, s, r, {mobility.options().tolerance, mobility.options().max_iterations});
+  const CgReport cg = conjugate_gradients(system, s, r, pcg);
   std::copy(s.begin(), s.end(), sol.stresslet);
   rep.applies = 1 + system.applies;
   rep.iterations = cg.iterations;

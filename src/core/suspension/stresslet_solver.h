@@ -17,6 +17,7 @@
 #define FCM_STRESSLET_SOLVER_H
 
 #include "mobility.h"
+#include "preconditioned_cg.h"
 
 #include <cmath>
 
@@ -55,7 +56,8 @@ double strain_rate_scale(const MobilityProblem &problem, int n, double mu);
 
 // Solve with the stresslet constraint (constrain_stresslets) or, without it, one apply with S = 0.
 SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &problem,
-                           const MobilitySolution &solution, bool constrain_stresslets);
+                           const MobilitySolution &solution, bool constrain_stresslets,
+                           const CgOptions &pcg);
 
 }    // namespace fcm
 

@@ -13,6 +13,7 @@ namespace {
   const SuspensionOptions &validated(const SuspensionOptions &o)
   {
     o.mobility.validate();
+    o.pcg.validate();
     return o;
   }
 
@@ -197,7 +198,8 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   out.stresslet.resize(5 * size_t(n));
   out.report = solve_lubricated(
       mobility_, problem, share_,
-      {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()}, plan_.stresslets);
+      {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()}, plan_.stresslets,
+      options_.pcg);
 
   double omega_inf[3];
   flow.rotation_rate(omega_inf);

@@ -42,6 +42,7 @@ constexpr int UNKNOWNS_PER_SPHERE = 11;
 
 struct SuspensionOptions {
   FcmOptions mobility;
+  CgOptions pcg;
   bool stresslets = true;                // the user's stresslet yes|no (solve_plan.h)
   bool extrapolate_warm_start = true;    // start from 2 x_(n-1) - x_(n-2) where both exist
 };
