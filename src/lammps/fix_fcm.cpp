@@ -17,6 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
@@ -274,6 +275,25 @@ void FixFCM::init()
                  "drag; remove it",
                  f->id, f->style);
 
+  // one fluid: a second fix fcm would solve a second, separate Stokes problem
+  for (const auto &f : modify->get_fix_by_style("^fcm$"))
+    if (f != this)
+      error->all(FLERR,
+                 "Fix fcm {} and fix fcm {}: two fix fcm are two fluids that do not see each "
+                 "other's spheres; use one fix fcm on the group of all suspended spheres",
+                 f->id, id);
+  // atoms outside the group are neither seen by the fluid nor moved by it
+  bigint outside = 0, mine = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(atom->mask[i] & groupbit)) mine++;
+  MPI_Allreduce(&mine, &outside, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (outside > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix fcm: {} atom(s) outside group {}: the fluid does not see them and fix fcm "
+                   "does not move them; put every suspended sphere in the group unless that is "
+                   "intended",
+                   outside, group->names[igroup]);
+
   // the near field's settings, from the pair style that supplies it (its init_style came first)
   near_field = dynamic_cast<FCMNearField *>(force->pair_match("fcm/lub", 1));
   const fcm::FcmResistanceTable *table = near_field ? near_field->lubrication_table() : nullptr;
@@ -443,6 +463,8 @@ void FixFCM::solve(Mode mode)
   // the checks and the plan use the same gathered data on every rank: their errors are collective
   try {
     solver->prepare(box, spheres, flow, pairs);
+  } catch (fcm::InvalidSphere &e) {
+    error->all(FLERR, "Fix fcm: atom {} {} (step {})", gtag[e.sphere], e.problem, update->ntimestep);
   } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }

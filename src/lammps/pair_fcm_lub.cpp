@@ -116,9 +116,12 @@ void PairFCMLub::compute(int eflag, int vflag)
   const int newton_pair = force->newton_pair;
   const double eps_cut = cut_reduced - 2.0;
   double eps_min = eps_cut;    // smallest reduced gap of the pairs within the cutoff on this rank
+  tagint coincident[2] = {0, 0};    // a pair at the same position (r = 0, eps = -2), if any
 
   for_each_pair_within_cutoff(
       [&](int i, int j, const double *del, double r, double a_mean, double eps) {
+        if (r == 0.0 && coincident[0] == 0)
+          coincident[0] = MIN(atom->tag[i], atom->tag[j]), coincident[1] = MAX(atom->tag[i], atom->tag[j]);
         eps_min = MIN(eps_min, eps);
         // a pair seen by two ranks (newton off, ghost j) counts half on each
         const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
@@ -127,7 +130,6 @@ void PairFCMLub::compute(int eflag, int vflag)
 
         const fcm::ContactResult c = contact->evaluate(eps, a_mean);
         if (c.regularised) pvector[1] += share;
-        if (r == 0.0) return;    // coincident centres: no line of centres to push along
         const double fpair = c.force / r;
 
         f[i][0] += del[0] * fpair;
@@ -148,6 +150,20 @@ void PairFCMLub::compute(int eflag, int vflag)
   // and held by rank 0 alone, so that the sum returns it unchanged
   double eps_min_all = eps_cut;
   MPI_Allreduce(&eps_min, &eps_min_all, 1, MPI_DOUBLE, MPI_MIN, world);
+  // coincident centres (eps = -2 exactly): no line of centres to push along, and nothing (contact,
+  // lubrication or the far field) would ever separate the two; every rank sees it in eps_min_all, so
+  // the error is collective, and names the pair of the rank with the largest first tag
+  if (eps_min_all <= -2.0) {
+    tagint first = coincident[0], second = 0;
+    MPI_Allreduce(&coincident[0], &first, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    const tagint mine = coincident[0] == first ? coincident[1] : 0;
+    MPI_Allreduce(&mine, &second, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    error->all(FLERR,
+               "Pair fcm/lub: atoms {} and {} are at the same position at step {}; coincident "
+               "spheres cannot be separated: remove one, or start from a configuration without "
+               "overlaps (tools/make_suspension.py)",
+               first, second, update->ntimestep);
+  }
   pvector[2] = (comm->me == 0) ? eps_min_all : 0.0;
 
   if (pvector[0] > 0.0 && !warned_overlap) {

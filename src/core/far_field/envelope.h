@@ -27,6 +27,11 @@ inline double gaussian_norm(double sigma)
   return 1.0 / std::pow(2.0 * M_PI * sigma * sigma, 1.5);
 }
 
+// The widest stencil, in sigma: the row recurrence below starts at the stencil's edge,
+// exp(-truncation^2 / 2), which underflows to zero past about 38 sigma (every value of the row would then
+// be zero); beyond about 8 sigma the Gaussian's tail is below double precision anyway.
+constexpr double MAX_TRUNCATION = 20.0;
+
 // exp(-(x0 + t h)^2 / (2 sigma^2)) for t = 0 .. n-1 by the fast-Gaussian-gridding recurrence: two
 // exponentials, then two multiplications per point (ratio e_{t+1}/e_t = rho c^t, c = exp(-h^2/sigma^2)).
 inline void gaussian_row(double x0, double h, double sigma, int n, double *out)

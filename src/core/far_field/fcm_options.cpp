@@ -1,5 +1,7 @@
 #include "fcm_options.h"
 
+#include "envelope.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -11,8 +13,11 @@ void FcmOptions::validate() const
     throw std::invalid_argument("the viscosity mu must be positive");
   for (int d = 0; d < 3; d++)
     if (grid[d] < 4) throw std::invalid_argument("the grid needs at least 4 points per side");
-  if (!(truncation >= 2.0) || !std::isfinite(truncation))
-    throw std::invalid_argument("the envelope truncation must be at least 2 sigma");
+  if (!(truncation >= 2.0) || !(truncation <= MAX_TRUNCATION))
+    throw std::invalid_argument(
+        "the envelope truncation must be between 2 and 20 sigma (5 gives errors of about 1e-5, 8 "
+        "reaches double precision; wider stencils only cost time, and past about 38 sigma they "
+        "underflow to zero)");
 }
 
 }    // namespace fcm

@@ -40,6 +40,10 @@ class LubricationModel {
   std::array<double, 6> held_flow_shift(double a1, double a2, const double r[3],
                                         const double grad[9]) const;
 
+  // Throws what correction() would for the size ratio a2/a1: std::out_of_range when the table has no
+  // functions for it, std::invalid_argument beyond the exact series' range.
+  void check_size_ratio(double a1, double a2) const { size_ratio(a2 / a1); }
+
   double gap_floor() const { return gap_floor_; }
 
  private:

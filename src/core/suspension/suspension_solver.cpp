@@ -25,6 +25,12 @@ namespace {
   }
 }    // namespace
 
+InvalidSphere::InvalidSphere(int which, const std::string &what_is_wrong) :
+    std::invalid_argument("sphere " + std::to_string(which) + " " + what_is_wrong), sphere(which),
+    problem(what_is_wrong)
+{
+}
+
 SuspensionSolver::SuspensionSolver(MPI_Comm comm, const SuspensionOptions &options) :
     comm_(comm), options_(validated(options)), mobility_(comm, options.mobility)
 {
@@ -70,10 +76,22 @@ const SolvePlan &SuspensionSolver::prepare(const PeriodicBox &box, const Suspens
 {
   box.validate();
   flow.validate();
-  for (int i = 0; i < s.n; i++)
+  auto check = [&](int i, const double *v, const char *quantity) {
+    if (std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])) return;
+    char text[160];
+    std::snprintf(text, sizeof(text), "has a non-finite %s (%g %g %g)", quantity, v[0], v[1], v[2]);
+    throw InvalidSphere(i, std::string(text) +
+                               "; check what acts on it (fix addforce and its variables, fix "
+                               "setforce, the pair styles, the time step)");
+  };
+  for (int i = 0; i < s.n; i++) {
+    check(i, s.x + 3 * i, "position");
+    if (s.force) check(i, s.force + 3 * i, "force");
+    if (s.torque) check(i, s.torque + 3 * i, "torque");
     if (!(s.radius[i] > 0.0) || !std::isfinite(s.radius[i]))
-      throw std::invalid_argument("sphere " + std::to_string(i) + " has radius " +
-                                  std::to_string(s.radius[i]) + "; every radius must be positive");
+      throw InvalidSphere(i, "has radius " + std::to_string(s.radius[i]) +
+                                 "; every sphere needs a positive radius (set diameter)");
+  }
   mobility_.set_configuration(box, s.n, s.x, s.radius);
   warnings_.clear();
   resolution_[0] = resolution_[1] = 0.0;
@@ -92,6 +110,10 @@ const SolvePlan &SuspensionSolver::prepare(const PeriodicBox &box, const Suspens
                           " for the smallest sphere; expect errors above 1e-3 (see "
                           "doc/bench/accuracy.md)");
   }
+
+  if (lubrication_)
+    for (size_t p = 0; p < pairs.size(); p++)
+      lubrication_->check_size_ratio(s.radius[pairs.first[p]], s.radius[pairs.second[p]]);
 
   SceneFacts facts;
   facts.stresslet_requested = options_.stresslets;

@@ -22,10 +22,20 @@
 
 #include <array>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace fcm {
+
+// What prepare() throws for one sphere's bad data (a non-finite position, force or torque, a radius
+// that is not positive): which sphere, and what is wrong with it and what to do, as a phrase that
+// follows the sphere's name ("has a non-finite force (0 0 inf); ...").
+struct InvalidSphere : std::invalid_argument {
+  InvalidSphere(int which, const std::string &what_is_wrong);
+  int sphere;
+  std::string problem;
+};
 
 // The spheres of one step, in one order that every rank shares.
 struct Suspension {
@@ -76,9 +86,13 @@ class SuspensionSolver {
   void without_lubrication();
   bool lubrication() const { return lubrication_ != nullptr; }
 
-  // The configuration of the following solve (pairs: canonical_near_pairs, the same on every rank): validates the box and the spheres (radii positive and
-  // finite, and resolved by the grid: a/dx >= 1 for the smallest, dx the spacing the tilted grid
-  // resolves) and decides the plan; throws std::invalid_argument with what is wrong and what to do.
+  // The configuration of the following solve (pairs: canonical_near_pairs, the same on every rank):
+  // validates the box, the imposed flow and the spheres (finite positions, forces and torques and
+  // positive radii, else InvalidSphere; the smallest resolved by the grid: a/dx >= 1 for the smallest, dx the
+  // spacing the tilted grid resolves), checks that the lubrication model covers every near pair's size
+  // ratio, and decides the plan; throws std::invalid_argument (std::out_of_range for a size ratio the
+  // table lacks) with what is wrong and what to do. Every rank passes the same data, so every rank
+  // throws the same.
   // Warnings for the log (a coarse grid) are in warnings() until the next call.
   const SolvePlan &prepare(const PeriodicBox &box, const Suspension &spheres,
                            const ImposedFlow &flow, const NearPairs &pairs);
