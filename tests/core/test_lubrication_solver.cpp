@@ -103,25 +103,7 @@ TEST(LubricationSolver, MatchesDenseSolveOfTheResistanceProblem)
   m.set_configuration(box, n, s.x.data(), s.radius.data());
 
   // dense grand mobility: (F, T, S) -> (V, Omega, E), per particle blocks of 11
-  Eigen::MatrixXd grand(dof, dof);
-  std::vector<double> f(3 * n), t(3 * n), st(5 * n), v(3 * n), w(3 * n), e(5 * n);
-  for (int col = 0; col < dof; col++) {
-    std::fill(f.begin(), f.end(), 0.0), std::fill(t.begin(), t.end(), 0.0),
-        std::fill(st.begin(), st.end(), 0.0);
-    const int p = col / 11, k = col % 11;
-    if (k < 3)
-      f[3 * p + k] = 1.0;
-    else if (k < 6)
-      t[3 * p + k - 3] = 1.0;
-    else
-      st[5 * p + k - 6] = 1.0;
-    m.apply({f.data(), t.data(), st.data()}, {v.data(), w.data(), e.data()});
-    for (int q = 0; q < n; q++) {
-      for (int c = 0; c < 3; c++)
-        grand(11 * q + c, col) = v[3 * q + c], grand(11 * q + 3 + c, col) = w[3 * q + c];
-      for (int c = 0; c < 5; c++) grand(11 * q + 6 + c, col) = e[5 * q + c];
-    }
-  }
+  const Eigen::MatrixXd grand = dense_grand_mobility(m);
 
   std::mt19937 rng(3);
   fcm::LubricationPairs pairs;
@@ -423,20 +405,13 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
     for (int b = 0; b < 3; b++) e_sym[3 * a + b] = 0.5 * (grad[3 * a + b] + grad[3 * b + a]);
   fcm::tensor_to_basis(e_sym, strain);
   fcm::LubricationPairs pairs;
-  for (int i = 0; i < n; i++)
-    for (int j = i + 1; j < n; j++) {
-      double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1],
-                     s.x[3 * j + 2] - s.x[3 * i + 2]};
-      // minimum image (upper-triangular cell, tilt in xy only)
-      const double sy = std::round(r[1] / box.ly);
-      r[0] -= sy * box.xy, r[1] -= sy * box.ly;
-      r[0] -= std::round(r[0] / box.lx) * box.lx;
-      r[2] -= std::round(r[2] / box.lz) * box.lz;
-      if (std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) >= 2.8) continue;
-      pairs.first.push_back(i), pairs.second.push_back(j);
-      pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
-      pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
-    }
+  const fcm::NearPairs near = pairs_within(s, box, 2.8);
+  for (size_t p = 0; p < near.size(); p++) {
+    const double *r = near.separation.data() + 3 * p;
+    pairs.first.push_back(near.first[p]), pairs.second.push_back(near.second[p]);
+    pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
+    pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
+  }
   ASSERT_GT(pairs.size(), 3u);
   const auto force = random_vector(3 * n, 61), torque = random_vector(3 * n, 62);
   fcm::MobilityProblem pb;
@@ -453,7 +428,8 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
         out[run][3].assign(3 * n, 0.0);
     rep[run] = fcm::solve_lubricated(
         m, pb, run == 0 ? pairs : share,
-        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true, pcg(1e-10));
+        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true,
+        pcg(1e-10));
     EXPECT_TRUE(rep[run].converged);
   }
   EXPECT_EQ(rep[0].iterations, rep[1].iterations);

@@ -150,19 +150,7 @@ TEST(SuspensionSolver, IsTheLubricatedSolveWithTheImposedFlow)
   const auto s = random_suspension(12, 1.0, 1.0, box, 7, 0.03);
   const int n = s.n();
   const auto force = random_vector(3 * n, 5), torque = random_vector(3 * n, 6);
-  fcm::NearPairs pairs;
-  for (int i = 0; i < n; i++)
-    for (int j = i + 1; j < n; j++) {
-      double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1],
-                     s.x[3 * j + 2] - s.x[3 * i + 2]};
-      const double sy = std::round(r[1] / box.ly);
-      r[0] -= sy * box.xy, r[1] -= sy * box.ly;
-      r[0] -= std::round(r[0] / box.lx) * box.lx;
-      r[2] -= std::round(r[2] / box.lz) * box.lz;
-      if (std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) >= 2.8) continue;
-      pairs.first.push_back(i), pairs.second.push_back(j);
-      pairs.separation.insert(pairs.separation.end(), r, r + 3);
-    }
+  const fcm::NearPairs pairs = pairs_within(s, box, 2.8);
   ASSERT_GT(pairs.size(), 2u);
   const double g[9] = {0, 0.4, 0, 0, 0, 0, 0, 0, 0};
   const fcm::ImposedFlow flow = fcm::ImposedFlow::constant_gradient(g);
@@ -182,9 +170,9 @@ TEST(SuspensionSolver, IsTheLubricatedSolveWithTheImposedFlow)
   pb.force = force.data(), pb.torque = torque.data(), pb.radius = s.radius.data();
   flow.strain_rate(pb.imposed_strain);
   std::vector<double> st(5 * n), dip(5 * n, 0.0), vel(3 * n, 0.0), omg(3 * n, 0.0);
-  ASSERT_TRUE(
-      fcm::solve_lubricated(m, pb, all, {st.data(), dip.data(), vel.data(), omg.data()}, true, pcg(1e-11))
-          .converged);
+  ASSERT_TRUE(fcm::solve_lubricated(m, pb, all, {st.data(), dip.data(), vel.data(), omg.data()},
+                                    true, pcg(1e-11))
+                  .converged);
 
   fcm::SuspensionOptions o;
   o.mobility = options(36, 36, 36, 5.0);
