@@ -105,6 +105,11 @@ class ScLattice(unittest.TestCase):
         self.assertEqual(low["pairs"], 0.0)
         self.assertAlmostEqual(low["a_lub"] / low["a_md"], 1.0, delta=1e-12)
         self.assertAlmostEqual(low["b_lub"] / low["b_md"], 1.0, delta=1e-12)
+        # phi = 0.1 against the O(phi^2) lattice sum, with the dilute test's bound on the O(phi^(5/3))
+        # remainder, 5 phi^(5/3) = 10.8 % (measured 4.0 % for alpha, 5.7 % for beta)
+        for key, c in (("a", ca), ("b", cb)):
+            ref = 2.5 * 0.1 * (1.0 + c * 0.1)
+            self.assertLess(abs(low[key + "_md"] / ref - 1.0), 5.0 * 0.1 ** (5.0 / 3.0), msg=key)
         # alpha > beta: the lattice sum gives c_a > c_b (a strain along the axes pushes neighbours together)
         for r in (low, mid, dense):
             self.assertGreater(r["a_md"], r["b_md"])
