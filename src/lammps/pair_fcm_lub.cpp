@@ -183,7 +183,7 @@ void PairFCMLub::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pair_style fcm/lub cutoff [contact exp Fref tau | contact dance Fref Rref | contact none]
-                             [gapmin eps] [lubrication yes|no] [table file] [lubgap eps]
+                             [gapmin eps] [lubrication yes|no] [resistance file] [lubgap eps]
 ------------------------------------------------------------------------- */
 
 void PairFCMLub::settings(int narg, char **arg)
@@ -221,8 +221,10 @@ void PairFCMLub::settings(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style fcm/lub gapmin", error);
       gap_min = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "table") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style fcm/lub table", error);
+    } else if (strcmp(arg[iarg], "resistance") == 0 || strcmp(arg[iarg], "table") == 0) {
+      // "table" is the first spelling; under pair_style hybrid it names pair_style table instead
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, std::string("pair_style fcm/lub ") + arg[iarg], error);
       table_file = arg[iarg + 1];
       iarg += 2;
     } else if (strcmp(arg[iarg], "lubgap") == 0) {

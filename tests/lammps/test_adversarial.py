@@ -136,6 +136,27 @@ class Adversarial(unittest.TestCase):
         self.expect_error(base + "fix a one fcm mu 1 grid 32 32 32\nfix b two fcm mu 1 grid 32 32 32\n"
                           "run 0\n", "two fix fcm are two fluids")
 
+    # class 11: keywords that collide with style names under pair_style hybrid
+    def test_resistance_keyword_under_hybrid_overlay(self):
+        base = box(20.0) + sphere(1, (9.0, 10.0, 10.0), 1.0) + sphere(2, (11.1, 10.2, 10.1), 1.0) + \
+            "comm_modify cutoff 6.0\nfix push all addforce 0 0 1\n"
+        out = "fix hydro all fcm mu 1.0 grid 60 60 60 tol 1e-10\nvariable v equal vz[1]\n" \
+            "run 0\nprint \"VZ ${v}\"\n"
+        table = "resistance fcm_resistance_ratio2.table"
+        alone = base + f"pair_style fcm/lub 2.8 {table}\npair_coeff * *\n" + out
+        hybrid = base + f"pair_style hybrid/overlay fcm/lub 2.8 {table} yukawa/colloid 1.0 3.0\n" \
+            "pair_coeff * * fcm/lub\npair_coeff * * yukawa/colloid 0.0\n" + out
+        found = []
+        for script in (alone, hybrid):
+            for np in (1, 2):
+                code, log, text = run(script, np)
+                self.assertEqual(code, 0, log[-2000:])
+                self.assertIn("fcm_resistance_ratio2.table", log)
+                found.append(float(re.search(r"^VZ (\S+)", log, re.M).group(1)))
+        # a yukawa/colloid of zero amplitude beside it changes nothing
+        for v in found[1:]:
+            self.assertAlmostEqual(v, found[0], delta=1e-9 * abs(found[0]))
+
 
 if __name__ == "__main__":
     unittest.main()
