@@ -136,6 +136,29 @@ class Adversarial(unittest.TestCase):
         self.expect_error(base + "fix a one fcm mu 1 grid 32 32 32\nfix b two fcm mu 1 grid 32 32 32\n"
                           "run 0\n", "two fix fcm are two fluids")
 
+    # class 14: LAMMPS's memory line counts what fix fcm holds: the grid (3 nz ny 2 (nx/2 + 1) doubles,
+    # FFTW's padded r2c layout, split over the ranks) and the R^L blocks (22 x 22 doubles a pair, with a
+    # quarter of headroom, split over the ranks)
+    def test_memory_line_counts_the_grid_and_the_blocks(self):
+        spheres = "".join(sphere(k + 1, (4.0 + 2.1 * k, 10.0, 10.0), 1.0) for k in range(6))
+        base = box(20.0) + spheres + "pair_style fcm/lub 2.8\npair_coeff * *\nfix push all addforce 0 0 1\n"
+        grid = 3 * 96 * 96 * 2 * (96 // 2 + 1) * 8 / 2**20
+        blocks = 5 * 22 * 22 * 8 * 1.25 / 2**20    # 5 near pairs along the row
+        pattern = r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+)"
+        for np in (1, 2):
+            mem = []
+            for fix in ("", "fix hydro all fcm mu 1.0 grid 96 96 96\n"):
+                code, log, out = run(base + fix + "run 0\n", np)
+                self.assertEqual(code, 0, log[-1500:])
+                mem.append(float(re.search(pattern, log).group(1)))
+            # and the fix's 34 per-atom values for LAMMPS's atom capacity, which grows 16384 atoms at a
+            # time (atom_vec.cpp DELTA)
+            state = 34 * 16384 * 8 / 2**20
+            added, expect = mem[1] - mem[0], (grid + blocks) / np + state
+            # beyond these: the gathered copies of six atoms and the solver's vectors (kB)
+            self.assertGreater(added, expect, f"{np} ranks")
+            self.assertLess(added, expect + 0.5, f"{np} ranks")
+
     # class 11: keywords that collide with style names under pair_style hybrid
     def test_resistance_keyword_under_hybrid_overlay(self):
         base = box(20.0) + sphere(1, (9.0, 10.0, 10.0), 1.0) + sphere(2, (11.1, 10.2, 10.1), 1.0) + \
