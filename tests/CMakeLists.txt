@@ -37,6 +37,6 @@ if(FCM_BUILD_PLUGIN AND LAMMPS_BINARY_DIR)
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME lammps.${name} COMMAND ${Python3_EXECUTABLE} ${t} -v)
     set_tests_properties(lammps.${name} PROPERTIES LABELS lammps TIMEOUT 300
-      ENVIRONMENT "FCM_LMP=${PROJECT_BINARY_DIR}/lmp;FCM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+      ENVIRONMENT "FCM_LMP=${PROJECT_BINARY_DIR}/lmp;FCM_PYTHON=${PROJECT_BINARY_DIR}/lmp-python;FCM_SOURCE_DIR=${PROJECT_SOURCE_DIR};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
   endforeach()
 endif()

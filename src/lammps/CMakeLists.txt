@@ -22,4 +22,8 @@ if(LAMMPS_BINARY_DIR)
   configure_file(${PROJECT_SOURCE_DIR}/tools/lmp.in ${PROJECT_BINARY_DIR}/lmp
     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
                      WORLD_EXECUTE @ONLY)
+  # build/lmp-python: Debian's python3 with LAMMPS's Python module on the same liblammps.so
+  configure_file(${PROJECT_SOURCE_DIR}/tools/lmp_python.in ${PROJECT_BINARY_DIR}/lmp-python
+    FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
+                     WORLD_EXECUTE @ONLY)
 endif()
