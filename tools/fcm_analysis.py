@@ -45,6 +45,11 @@ Command line::
 
     fcm_analysis.py DUMP [--log LOG] [--radius a] [--out PREFIX] [--dt DT] [--gammadot G]
                          [--fix-id hydro] [--fit-start T1] [--fit-end T2] [--tl-max TC]
+                         [--stress-columns XX YY ZZ XY XZ YZ] [--type T]
+
+With --type T the statistics (and the default radius) are those of the atoms of type T alone. Errors in
+the input (a dump without the columns, a log without the stress columns) end with a message naming what
+is missing and exit status 2.
 
 prints D_y, D_z both ways and writes PREFIX_vacf.png, PREFIX_msd.png (and PREFIX_stress.png with --log).
 """
@@ -70,8 +75,9 @@ def _atoms_header(path):
     return line.split()[2:]
 
 
-def read_radius(path):
-    """The radii of the first frame (sorted by id), or None when the dump has no radius column."""
+def read_radius(path, atom_type=None):
+    """The radii of the first frame (sorted by id; of one type's atoms with atom_type), or None when the
+    dump has no radius column."""
     cols = _atoms_header(path)
     if "radius" not in cols:
         return None
@@ -81,6 +87,8 @@ def read_radius(path):
         for _ in range(5):
             fh.readline()
         rows = [fh.readline().split() for _ in range(n)]
+    if atom_type is not None and "type" in cols:
+        rows = [r for r in rows if r[cols.index("type")] == str(atom_type)]
     rad = np.array([float(r[cols.index("radius")]) for r in rows])
     if "id" in cols:
         rad = rad[np.argsort([int(r[cols.index("id")]) for r in rows])]
@@ -109,14 +117,22 @@ def load_universe(path):
         return u
 
 
-def read_trajectory(path):
-    """(steps, positions, velocities, boxes): arrays (F,), (F, N, 3), (F, N, 3), (F, 6) read by MDAnalysis."""
+def read_trajectory(path, atom_type=None):
+    """(steps, positions, velocities, boxes): arrays (F,), (F, N, 3), (F, N, 3), (F, 6) read by MDAnalysis;
+    with atom_type, the atoms of that type only (the dump needs a type column)."""
     u = load_universe(path)
+    atoms = u.atoms
+    if atom_type is not None:
+        if "type" not in _atoms_header(path):
+            raise ValueError(f"{path}: --type needs a type column in the dump")
+        atoms = u.select_atoms(f"type {atom_type}")
+        if len(atoms) == 0:
+            raise ValueError(f"{path}: no atom of type {atom_type}")
     steps, pos, vel, boxes = [], [], [], []
     for ts in u.trajectory:
         steps.append(ts.data["step"])
-        pos.append(ts.positions.astype(np.float64))
-        vel.append(ts.velocities.astype(np.float64))
+        pos.append(atoms.positions.astype(np.float64))
+        vel.append(atoms.velocities.astype(np.float64))
         boxes.append(np.array(ts.dimensions, dtype=np.float64))
     return np.array(steps), np.array(pos), np.array(vel), np.array(boxes)
 
@@ -150,9 +166,10 @@ def thermo_rows(text):
     return rows
 
 
-def read_stress_log(log_path, fix_id="hydro"):
-    """(step, stress (n, 6)) from every thermo table of the log holding the columns f_<fix>[3..8] (eq. 78)."""
-    names = [f"f_{fix_id}[{k}]" for k in range(3, 9)]
+def read_stress_log(log_path, fix_id="hydro", columns=None):
+    """(step, stress (n, 6)) from every thermo table of the log holding the six stress columns: `columns`
+    (xx yy zz xy xz yz, any thermo names: variables, computes), by default f_<fix>[3..8] (eq. 78)."""
+    names = list(columns) if columns else [f"f_{fix_id}[{k}]" for k in range(3, 9)]
     steps, rows = [], []
     with open(log_path) as fh:
         table = thermo_rows(fh.read())
@@ -164,7 +181,10 @@ def read_stress_log(log_path, fix_id="hydro"):
         steps.append(row["Step"])
         rows.append([row[n] for n in names])
     if not rows:
-        raise ValueError(f"{log_path}: no thermo table with columns {' '.join(names)}")
+        seen = sorted({k for row in table for k in row})
+        raise ValueError(f"{log_path}: no thermo table with the columns {' '.join(names)}; its thermo "
+                         f"columns are {' '.join(seen) or '(none)'}: name the six stress columns with "
+                         f"--stress-columns, or the fix with --fix-id")
     return np.array(steps), np.array(rows)
 
 
@@ -174,6 +194,8 @@ def vacf(vel, max_lag):
     """rho(k) for k = 0..max_lag (eq. 79) of a (F, N) array, and <V^2>; V less its overall mean."""
     v = vel - vel.mean()
     c = np.array([np.mean(v[k:] * v[:len(v) - k]) for k in range(max_lag + 1)])
+    if c[0] == 0.0:    # particles that never move (a frozen type): no correlation to normalise, D = 0
+        return np.zeros_like(c), 0.0
     return c / c[0], c[0]
 
 
@@ -318,8 +340,18 @@ def main(argv=None):
     p.add_argument("--fit-start", type=float, help="start of the MSD fit window (time units)")
     p.add_argument("--fit-end", type=float, help="end of the MSD fit window (time units)")
     p.add_argument("--tl-max", type=float, help="upper limit of the integral of rho for T_L (time units)")
+    p.add_argument("--stress-columns", nargs=6, metavar="COL",
+                   help="the log's six stress columns, xx yy zz xy xz yz (default f_<fix-id>[3..8])")
+    p.add_argument("--type", help="analyse the atoms of this type only (e.g. one size of a polydisperse run)")
     args = p.parse_args(argv)
+    try:
+        return analyse_files(args)
+    except (ValueError, OSError) as e:
+        print(f"fcm_analysis: error: {e}", file=sys.stderr)
+        return 2
 
+
+def analyse_files(args):
     dt = args.dt
     if dt is None and args.log:
         dt = log_timestep(args.log)
@@ -327,11 +359,15 @@ def main(argv=None):
         dt = 0.005
     a = args.radius
     if a is None:
-        rad = read_radius(args.dump)
+        rad = read_radius(args.dump, args.type)
         a = float(np.mean(rad)) if rad is not None else 1.0
 
-    steps, pos, vel, boxes = read_trajectory(args.dump)
+    steps, pos, vel, boxes = read_trajectory(args.dump, args.type)
     res = analyse(steps, pos, vel, dt, args.fit_start, args.fit_end, args.tl_max)
+    if args.tl_max is None or args.fit_start is None:
+        print(f"note: default windows: T_L integrates rho to t = {res['y']['tc']:.4g} and the MSD fit starts "
+              f"there, a fifth of the longest lag {res['tau'][-1]:.4g}; set --tl-max and --fit-start "
+              "where rho has decayed and the MSD is linear (see the VACF and MSD figures)", file=sys.stderr)
     print(f"frames {len(steps)}  atoms {pos.shape[1]}  dt {dt:g}  a {a:g}")
     for name, _ in COMPONENTS:
         r = res[name]
@@ -348,7 +384,7 @@ def main(argv=None):
     print(f"g(x, y) over |x|, |y| < 4 a, |z| < a: mean {g.mean():.4f}, max {g.max():.4f}")
     written = [f"{args.out}_vacf.png", f"{args.out}_msd.png", f"{args.out}_gxy.png"]
     if args.log:
-        s_steps, stress = read_stress_log(args.log, args.fix_id)
+        s_steps, stress = read_stress_log(args.log, args.fix_id, args.stress_columns)
         plot_stress(s_steps, stress, dt, f"{args.out}_stress.png")
         written.append(f"{args.out}_stress.png")
         print("mean bulk stress (xx yy zz xy xz yz): " + " ".join(f"{v:.6g}" for v in stress.mean(axis=0)))

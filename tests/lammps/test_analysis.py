@@ -182,6 +182,66 @@ class Synthetic(unittest.TestCase):
                 print(f"{key}_{name}: tool {got[name][key]:.6g}, written out here {want[name][key]:.6g}")
                 self.assertAlmostEqual(got[name][key] / want[name][key], 1.0, delta=1e-4, msg=f"{key}_{name}")
 
+    def test_one_type_of_two(self):
+        # 20 OU spheres of type 1 (radius 0.5) and 10 of type 2 (radius 2) that never move: --type 1 gives the
+        # estimators written out here on the type-1 frames alone, --type 2 exactly zero, and the radius is
+        # the type's own
+        need_tool()
+        work = tempfile.mkdtemp(prefix="fcmana-")
+        path = os.path.join(work, "two.dump")
+        write_synthetic(path, seed=5, np_=20, nf=101)
+        with open(path) as fh:
+            snaps = fh.read().split("ITEM: TIMESTEP")[1:]
+        still = "".join(f"{21 + k} 2 2.0 {k:.1f} 1.0 1.0 {k:.1f} 1.0 1.0 0 0 0 0 0 0 0 0 0 0 0 0\n" for k in range(10))
+        with open(path, "w") as fh:
+            for snap in snaps:
+                fh.write("ITEM: TIMESTEP" + snap.replace("NUMBER OF ATOMS\n20\n", "NUMBER OF ATOMS\n30\n") + still)
+        one = run_tool(["two.dump", "--dt", str(H), "--out", "one", "--type", "1"], work)
+        frames = [[row for row in fr[:20]] for fr in read_frames(path)]
+        want = estimate(frames, H)
+        got = parse_stats(one)
+        for name in ("y", "z"):
+            for key in ("v2", "D_vacf", "D_msd"):
+                self.assertAlmostEqual(got[name][key] / want[name][key], 1.0, delta=1e-4, msg=f"{key}_{name}")
+        self.assertIn("atoms 20", one)
+        self.assertIn("a 0.5", one)
+        two = run_tool(["two.dump", "--dt", str(H), "--out", "two", "--type", "2"], work)
+        self.assertIn("atoms 10", two)
+        self.assertIn("a 2", two)
+        for name in ("y", "z"):
+            self.assertEqual(parse_d(two)[name], (0.0, 0.0))
+
+
+class Messages(unittest.TestCase):
+    def test_missing_stress_columns_and_named_ones(self):
+        # a log whose stress columns are not f_hydro[3..8]: a message naming what is there (no traceback),
+        # and the same numbers through --stress-columns; the default windows are said
+        need_tool()
+        work = tempfile.mkdtemp(prefix="fcmana-")
+        write_synthetic(os.path.join(work, "ou.dump"), seed=3, np_=20, nf=101)
+        rows = [(s, 0.1 * s, -0.2, 0.05 * s * s, 1.5 + s, 0.0, -s) for s in range(0, 101, 10)]
+        with open(os.path.join(work, "log.lammps"), "w") as fh:
+            fh.write("timestep 0.25\n   Step          v_sxx     v_syy     v_szz     v_sxy     v_sxz     v_syz\n")
+            for r in rows:
+                fh.write(" ".join(str(v) for v in r) + "\n")
+            fh.write("Loop time of 1.0 on 1 procs for 100 steps with 20 atoms\n")
+        proc = subprocess.run([PY, TOOL, "ou.dump", "--log", "log.lammps", "--out", "m"], cwd=work,
+                              capture_output=True, text=True, timeout=120)
+        self.assertEqual(proc.returncode, 2, proc.stdout + proc.stderr)
+        self.assertNotIn("Traceback", proc.stderr)
+        self.assertIn("no thermo table with the columns f_hydro[3]", proc.stderr)
+        self.assertIn("v_sxy", proc.stderr)
+        self.assertIn("--stress-columns", proc.stderr)
+        proc = subprocess.run([PY, TOOL, "ou.dump", "--log", "log.lammps", "--out", "m", "--stress-columns",
+                               "v_sxx", "v_syy", "v_szz", "v_sxy", "v_sxz", "v_syz"], cwd=work,
+                              capture_output=True, text=True, timeout=120)
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        mean = re.search(r"mean bulk stress \(xx yy zz xy xz yz\): (.*)$", proc.stdout, re.M).group(1).split()
+        for k, v in enumerate(mean):
+            expect = sum(r[k + 1] for r in rows) / len(rows)
+            self.assertAlmostEqual(float(v), expect, delta=1e-5 * max(1.0, abs(expect)), msg=f"column {k}")
+        self.assertIn("note: default windows", proc.stderr)
+
 
 class PairDistribution(unittest.TestCase):
     def test_ideal_gas_in_a_sheared_box(self):
