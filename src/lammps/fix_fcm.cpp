@@ -464,7 +464,8 @@ void FixFCM::solve(Mode mode)
   try {
     solver->prepare(box, spheres, flow, pairs);
   } catch (fcm::InvalidSphere &e) {
-    error->all(FLERR, "Fix fcm: atom {} {} (step {})", gtag[e.sphere], e.problem, update->ntimestep);
+    error->all(FLERR, "Fix fcm: atom {} {} (step {})", gtag[e.sphere], e.problem,
+               update->ntimestep);
   } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }

@@ -121,7 +121,8 @@ void PairFCMLub::compute(int eflag, int vflag)
   for_each_pair_within_cutoff(
       [&](int i, int j, const double *del, double r, double a_mean, double eps) {
         if (r == 0.0 && coincident[0] == 0)
-          coincident[0] = MIN(atom->tag[i], atom->tag[j]), coincident[1] = MAX(atom->tag[i], atom->tag[j]);
+          coincident[0] = MIN(atom->tag[i], atom->tag[j]),
+          coincident[1] = MAX(atom->tag[i], atom->tag[j]);
         eps_min = MIN(eps_min, eps);
         // a pair seen by two ranks (newton off, ghost j) counts half on each
         const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;

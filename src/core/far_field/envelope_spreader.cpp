@@ -183,7 +183,8 @@ namespace {
 EnvelopeSpreader::EnvelopeSpreader(double truncation) : truncation_(truncation)
 {
   if (!(truncation > 0.0) || !(truncation <= MAX_TRUNCATION))
-    throw std::invalid_argument("envelope truncation must be a positive number of sigma, at most 20");
+    throw std::invalid_argument(
+        "envelope truncation must be a positive number of sigma, at most 20");
 }
 
 void EnvelopeSpreader::set_particles(const PeriodicBox &box, const GridSlab &slab, int n,

@@ -11,9 +11,9 @@
 namespace fcm {
 
 struct FcmOptions {
-  double viscosity = 1.0;       // mu, in force-consistent units (see fix fcm's doc page)
-  int grid[3] = {0, 0, 0};      // nx, ny, nz
-  double truncation = 5.0;      // stencil half-width in sigma_M (eq. 6)
+  double viscosity = 1.0;     // mu, in force-consistent units (see fix fcm's doc page)
+  int grid[3] = {0, 0, 0};    // nx, ny, nz
+  double truncation = 5.0;    // stencil half-width in sigma_M (eq. 6)
   bool envelope_split =
       true;    // spread narrower Gaussians, filter in Fourier space (envelope_split.h)
   PlanEffort fft_effort = PlanEffort::Measure;

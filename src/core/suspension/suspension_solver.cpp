@@ -80,17 +80,19 @@ const SolvePlan &SuspensionSolver::prepare(const PeriodicBox &box, const Suspens
     if (std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2])) return;
     char text[160];
     std::snprintf(text, sizeof(text), "has a non-finite %s (%g %g %g)", quantity, v[0], v[1], v[2]);
-    throw InvalidSphere(i, std::string(text) +
-                               "; check what acts on it (fix addforce and its variables, fix "
-                               "setforce, the pair styles, the time step)");
+    throw InvalidSphere(i,
+                        std::string(text) +
+                            "; check what acts on it (fix addforce and its variables, fix "
+                            "setforce, the pair styles, the time step)");
   };
   for (int i = 0; i < s.n; i++) {
     check(i, s.x + 3 * i, "position");
     if (s.force) check(i, s.force + 3 * i, "force");
     if (s.torque) check(i, s.torque + 3 * i, "torque");
     if (!(s.radius[i] > 0.0) || !std::isfinite(s.radius[i]))
-      throw InvalidSphere(i, "has radius " + std::to_string(s.radius[i]) +
-                                 "; every sphere needs a positive radius (set diameter)");
+      throw InvalidSphere(i,
+                          "has radius " + std::to_string(s.radius[i]) +
+                              "; every sphere needs a positive radius (set diameter)");
   }
   mobility_.set_configuration(box, s.n, s.x, s.radius);
   warnings_.clear();
@@ -218,10 +220,10 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   problem.radius = s.radius;
   flow.strain_rate(problem.imposed_strain);
   out.stresslet.resize(5 * size_t(n));
-  out.report = solve_lubricated(
-      mobility_, problem, share_,
-      {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()}, plan_.stresslets,
-      options_.pcg);
+  out.report =
+      solve_lubricated(mobility_, problem, share_,
+                       {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()},
+                       plan_.stresslets, options_.pcg);
 
   double omega_inf[3];
   flow.rotation_rate(omega_inf);
