@@ -43,6 +43,15 @@ class FcmMobility {
 
   int particles() const { return n_; }
   MPI_Comm comm() const { return comm_; }
+  // Rank 0's value of a decision on every rank: what the replicated computations around the collective
+  // applies decide (a PCG's convergence) must not differ by a last bit from rank to rank.
+  bool agreed(bool decision) const
+  {
+    if (nranks_ == 1) return decision;
+    int value = decision ? 1 : 0;
+    MPI_Bcast(&value, 1, MPI_INT, 0, comm_);
+    return value != 0;
+  }
   int ranks() const { return nranks_; }
   const PeriodicBox &box() const { return box_; }
   const FcmOptions &options() const { return options_; }

@@ -146,6 +146,7 @@ namespace {
       for (size_t k = nf; k < a.size(); k++) s += a[k] * b[k];
       return f + s;
     }
+    bool agreed(bool converged) const override { return mobility_.agreed(converged); }
     void stepped(double alpha) override
     {
       for (size_t k = 0; k < gamma_.size(); k++) {

@@ -26,7 +26,7 @@ CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vect
 {
   CgReport report;
   report.residual = system.residual_norm(r);
-  report.converged = report.residual <= options.tolerance;
+  report.converged = system.agreed(report.residual <= options.tolerance);
   if (report.converged) return report;
 
   std::vector<double> z(r.size()), ap(r.size());
@@ -44,7 +44,7 @@ CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vect
     system.stepped(alpha);
     report.iterations = it;
     report.residual = system.residual_norm(r);
-    report.converged = report.residual <= options.tolerance;
+    report.converged = system.agreed(report.residual <= options.tolerance);
     if (report.converged) return report;
     system.precondition(r, z);    // eq. 54
     const double rz_next = system.dot(r, z);

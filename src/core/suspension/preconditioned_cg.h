@@ -36,6 +36,9 @@ class CgSystem {
   virtual void precondition(const Vec &r, Vec &z) = 0;     // z = P^-1 r
   virtual double residual_norm(const Vec &r) const = 0;    // compared with the tolerance
   virtual double dot(const Vec &a, const Vec &b) const;    // the inner product of A's space
+  // The convergence decision that every rank takes (a system whose vectors are replicated over ranks
+  // returns one rank's, so that round-off differences cannot split the ranks around a collective apply)
+  virtual bool agreed(bool converged) const { return converged; }
   // x += alpha p has just been made (p the direction last applied)
   virtual void stepped(double alpha) { (void) alpha; }
   // the direction has become p = z + beta p for the residual r (beta = 0: the first direction)

@@ -53,6 +53,7 @@ namespace {
         for (int c = 0; c < 5; c++) z[5 * q + c] = kappa_[q] * r[5 * q + c];
     }
     double residual_norm(const Vec &r) const override { return std::sqrt(dot(r, r)) * norm_; }
+    bool agreed(bool converged) const override { return mobility_.agreed(converged); }
     void stepped(double alpha) override
     {
       for (size_t i = 0; i < velocity_.size(); i++) {
