@@ -4,7 +4,7 @@
    accumulates beside the unknowns (velocities by linearity, eq. 60-61) through two hooks.
 
    Every rank holds the same vectors (the particle data are replicated, mobility.h), so the dot
-   products need no reduction and every rank takes the same decisions. */
+   products need no reduction; agreed() makes every rank take rank 0's convergence decision. */
 
 #ifndef FCM_PRECONDITIONED_CG_H
 #define FCM_PRECONDITIONED_CG_H
