@@ -44,7 +44,8 @@ namespace {
 // gathered per atom at these offsets: tag (ubuf), x, radius, force, torque, the last solve's unknowns
 // (S_tot, V - V_inf, Omega - Omega_inf) and those of the solve before (COL_PREVIOUS)
 enum { PACK_TAG = 0, PACK_X = 1, PACK_RADIUS = 4, PACK_FORCE = 5, PACK_TORQUE = 8, PACK_LAST = 11 };
-constexpr int PACK_BEFORE = PACK_LAST + 11, NPACK = PACK_BEFORE + 11;
+constexpr int PACK_BEFORE = PACK_LAST + fcm::UNKNOWNS_PER_SPHERE;
+constexpr int NPACK = PACK_BEFORE + fcm::UNKNOWNS_PER_SPHERE;
 // a near pair: two tags (ubuf) and the separation
 enum { PAIR_FIRST = 0, PAIR_SECOND = 1, PAIR_SEPARATION = 2, NPAIR_PACK = 5 };
 
@@ -347,6 +348,8 @@ fcm::ImposedFlow FixFCM::imposed_flow() const
 
 void FixFCM::gather(const fcm::ImposedFlow &flow)
 {
+  static_assert(NWARM == fcm::UNKNOWNS_PER_SPHERE,
+                "the per-atom warm starts are the solver's unknowns");
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double omega_inf[3];

@@ -64,7 +64,12 @@ TEST(ImposedFlow, RefusesCompressionAndNonFinite)
   EXPECT_THROW(fcm::ImposedFlow::constant_gradient(bad).validate(), std::invalid_argument);
   const double extension[9] = {1, 0, 0, 0, -0.5, 0, 0, 0, -0.5};
   EXPECT_NO_THROW(fcm::ImposedFlow::constant_gradient(extension).validate());
-  EXPECT_TRUE(fcm::ImposedFlow().at_rest());
+  const double x[3] = {1.0, 2.0, 3.0};
+  double u[3];
+  fcm::ImposedFlow().velocity(x, u);    // fluid at rest
+  EXPECT_EQ(u[0], 0.0);
+  EXPECT_EQ(u[1], 0.0);
+  EXPECT_EQ(u[2], 0.0);
 }
 
 // The shared PCG on a dense SPD system with a Jacobi preconditioner: the answer of a direct solve, and

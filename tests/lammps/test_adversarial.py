@@ -113,10 +113,12 @@ class Adversarial(unittest.TestCase):
         for np in (1, 2):
             code, log, out = run(script, np)
             self.assertNotEqual(code, 0)
-            errors = [l for l in (log + out).splitlines() if "ERROR" in l and "grid too coarse" in l]
-            self.assertTrue(errors, log[-1500:])
+            # the log file is written by rank 0 alone: one ERROR line, and no stray source-location line
+            errors = [l for l in log.splitlines() if "ERROR" in l]
+            self.assertEqual(len(errors), 1, log[-1500:])
+            self.assertIn("grid too coarse", errors[0])
             self.assertNotIn("ERROR: Fix fcm: ERROR", log + out)
-            self.assertEqual(len(set(errors)), 1, errors)
+            self.assertEqual([l for l in log.splitlines() if l.startswith("(") and "fix_fcm.cpp" in l], [])
 
     # class 6: coincident spheres are an error, not a warning followed by spheres that never separate
     def test_coincident_spheres(self):

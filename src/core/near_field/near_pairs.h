@@ -18,7 +18,6 @@ struct NearPairs {
   std::vector<int> first, second;
   std::vector<double> separation;    // 3 per pair: x_second - x_first, minimum image
   std::size_t size() const { return first.size(); }
-  void clear() { first.clear(), second.clear(), separation.clear(); }
 };
 
 // A pair as a neighbor search found it: two sphere indices and the separation x_second - x_first it saw.

@@ -46,17 +46,6 @@ void ImposedFlow::validate() const
                                 "deforming box must keep its volume)");
 }
 
-bool ImposedFlow::at_rest() const
-{
-  return std::all_of(g_.begin(), g_.end(),
-                     [](double v) {
-                       return v == 0.0;
-                     }) &&
-      std::all_of(origin_velocity_.begin(), origin_velocity_.end(), [](double v) {
-           return v == 0.0;
-         });
-}
-
 void ImposedFlow::velocity(const double x[3], double u[3]) const
 {
   const double r[3] = {x[0] - origin_[0], x[1] - origin_[1], x[2] - origin_[2]};

@@ -29,7 +29,6 @@ class ImposedFlow {
   void validate() const;
 
   const std::array<double, 9> &gradient() const { return g_; }
-  bool at_rest() const;
   void velocity(const double x[3], double u[3]) const;    // u_inf(x)
   void strain_rate(double e[5]) const;                    // E_inf in the traceless basis
   void rotation_rate(double w[3]) const;                  // Omega_inf

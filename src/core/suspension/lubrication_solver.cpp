@@ -43,25 +43,27 @@ namespace {
            });
   }
 
-  // y = R x, R the velocity-force blocks of the pair corrections, summed over the ranks' shares
-  void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs, const Vec &x,
-                        Vec &y)
+  // y = R x (6n each), R the velocity-force blocks of the pair corrections, summed over the ranks'
+  // shares in place (y starts at zero, so no buffer is needed)
+  void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs, const double *x,
+                        double *y)
   {
-    std::fill(y.begin(), y.end(), 0.0);
-    add_pair_sum(mobility, y, [&](Vec &sum) {
-      for (size_t p = 0; p < pairs.size(); p++) {
-        const int particle[2] = {pairs.first[p], pairs.second[p]};
-        double in[12];
-        for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
-        const PairMatrix &m = pairs.correction[p];
-        for (int r = 0; r < 12; r++) {
-          double row = 0.0;
-          for (int q = 0; q < 12; q++)
-            row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
-          sum[6 * particle[r / 6] + r % 6] += row;
-        }
+    const int n6 = 6 * mobility.particles();
+    std::fill(y, y + n6, 0.0);
+    for (size_t p = 0; p < pairs.size(); p++) {
+      const int particle[2] = {pairs.first[p], pairs.second[p]};
+      double in[12];
+      for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
+      const PairMatrix &m = pairs.correction[p];
+      for (int r = 0; r < 12; r++) {
+        double row = 0.0;
+        for (int q = 0; q < 12; q++)
+          row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
+        y[6 * particle[r / 6] + r % 6] += row;
       }
-    });
+    }
+    if (mobility.ranks() > 1)
+      MPI_Allreduce(MPI_IN_PLACE, y, n6, MPI_DOUBLE, MPI_SUM, mobility.comm());
   }
 
   /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
@@ -78,8 +80,7 @@ namespace {
         problem_(problem), pairs_(pairs), paired_(paired), constrain_(constrain),
         n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)), ang_(3 * size_t(n_)),
         out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)), gamma_(6 * size_t(n_)),
-        resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_)), flow_(6 * size_t(n_)),
-        product_(6 * size_t(n_))
+        resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_))
     {
       const double mu = mobility.options().viscosity;
       for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
@@ -119,9 +120,7 @@ namespace {
     void precondition(const Vec &r, Vec &z) override    // eq. 49, 54: (R r_f, kappa r_s)
     {
       const size_t nf = 6 * size_t(n_);
-      std::copy(r.begin(), r.begin() + nf, flow_.begin());
-      apply_resistance(mobility_, pairs_, flow_, product_);
-      std::copy(product_.begin(), product_.end(), z.begin());
+      apply_resistance(mobility_, pairs_, r.data(), z.data());
       for (int i = 0; i < n_; i++)
         for (int c = 0; c < 5; c++) z[nf + 5 * i + c] = kappa_[i] * r[nf + 5 * i + c];
     }
@@ -168,7 +167,7 @@ namespace {
     const std::vector<char> &paired_;
     bool constrain_;
     int n_;
-    Vec kappa_, lin_, ang_, out_v_, out_w_, gamma_, resistance_inverse_, neg_s_, flow_, product_;
+    Vec kappa_, lin_, ang_, out_v_, out_w_, gamma_, resistance_inverse_, neg_s_;
   };
 
 }    // namespace
@@ -234,7 +233,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
                    psi0[6 * i + 3 + c] = sol.angular_velocity[3 * i + c];
   system.restrict_to_pairs(psi0.data());
   Vec f0(nf);
-  apply_resistance(mobility, pairs, psi0, f0);
+  apply_resistance(mobility, pairs, psi0.data(), f0.data());
   if (!constrain) std::fill(sol.fcm_dipole, sol.fcm_dipole + 5 * n, 0.0);
   std::copy(f0.begin(), f0.end(), x.begin());
   std::copy(sol.fcm_dipole, sol.fcm_dipole + ns, x.begin() + nf);
@@ -275,6 +274,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
     for (size_t p = 0; p < pairs.size(); p++) {
       const int particle[2] = {pairs.first[p], pairs.second[p]};
       const PairMatrix &m = pairs.correction[p];
+      const bool shifted = held(pairs, p);
       for (int a = 0; a < 2; a++)
         for (int r = 0; r < 5; r++) {
           const int row = pair_index_stresslet(a) + r;
@@ -286,7 +286,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
                   m(row, pair_index_torque(b) + c) * sol.angular_velocity[3 * other + c];
             for (int c = 0; c < 5; c++)
               s -= m(row, pair_index_stresslet(b) + c) * problem.imposed_strain[c];
-            if (held(pairs, p))
+            if (shifted)
               for (int c = 0; c < 3; c++)
                 s -= m(row, pair_index_force(b) + c) * pairs.flow_shift[p][3 * b + c];
           }

@@ -59,9 +59,8 @@ size_t SuspensionSolver::memory_bytes() const
   const size_t blocks = share_.correction.capacity() * sizeof(PairMatrix) +
       share_.flow_shift.capacity() * sizeof(share_.flow_shift[0]) +
       (share_.first.capacity() + share_.second.capacity()) * sizeof(int);
-  const size_t vectors =
-      (solution_.velocity.capacity() + solution_.angular_velocity.capacity() +
-       solution_.stresslet.capacity() + solution_.unknowns.capacity() + start_.capacity()) *
+  const size_t vectors = (solution_.velocity.capacity() + solution_.angular_velocity.capacity() +
+                          solution_.stresslet.capacity() + solution_.unknowns.capacity()) *
       sizeof(double);
   return mobility_.memory_bytes() + blocks + vectors;
 }
@@ -190,22 +189,17 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   // smoothly with the configuration, and the better start takes 2-3x fewer iterations in the
   // section-5.3 runs as gaps close (13 -> 4, 30 -> 9, 42 -> 16 at phi = 0.4, tolerance 1e-3). Only
   // the start changes; the answer is the converged one.
-  start_.assign(last, last + size_t(W) * n);
-  if (options_.extrapolate_warm_start)
-    for (int i = 0; i < n; i++) {
-      const double *prev = before + size_t(W) * i;
-      if (std::isnan(prev[0])) continue;
-      for (int q = 0; q < W; q++)
-        start_[size_t(W) * i + q] = 2.0 * last[size_t(W) * i + q] - prev[q];
-    }
   SuspensionSolution &out = solution_;
   out.unknowns.resize(size_t(W) * n);
   std::vector<double> dipole(5 * size_t(n)), velocity(3 * size_t(n)), omega(3 * size_t(n));
   for (int i = 0; i < n; i++) {
-    const double *w = start_.data() + size_t(W) * i;
-    std::copy(w, w + 5, dipole.data() + 5 * i);
-    std::copy(w + 5, w + 8, velocity.data() + 3 * i);
-    std::copy(w + 8, w + 11, omega.data() + 3 * i);
+    const double *w = last + size_t(W) * i, *prev = before + size_t(W) * i;
+    const bool extrapolate = options_.extrapolate_warm_start && !std::isnan(prev[0]);
+    double start[W];
+    for (int q = 0; q < W; q++) start[q] = extrapolate ? 2.0 * w[q] - prev[q] : w[q];
+    std::copy(start, start + 5, dipole.data() + 5 * i);
+    std::copy(start + 5, start + 8, velocity.data() + 3 * i);
+    std::copy(start + 8, start + 11, omega.data() + 3 * i);
   }
 
   share_.first.clear(), share_.second.clear(), share_.correction.clear(), share_.flow_shift.clear();

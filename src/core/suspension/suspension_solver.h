@@ -125,7 +125,6 @@ class SuspensionSolver {
   std::vector<std::string> warnings_;
   double resolution_[2] = {0.0, 0.0};
   SuspensionSolution solution_;
-  std::vector<double> start_;    // this solve's warm start
 
   void build_blocks(const Suspension &spheres, const ImposedFlow &flow, const NearPairs &pairs);
 };
