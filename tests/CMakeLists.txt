@@ -11,6 +11,7 @@ add_executable(test_core
   core/test_lubrication_seed.cpp
   core/test_lubrication_solver.cpp
   core/test_mobility.cpp
+  core/test_neighbor_skin.cpp
   core/test_pair_tensors.cpp
   core/test_resistance_exact.cpp
   core/test_solve_plan.cpp

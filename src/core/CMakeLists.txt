@@ -7,6 +7,7 @@
 #   unbounded/   reference solutions in an unbounded fluid and the table generator (off the plugin)
 set(core_folders geometry far_field near_field contact suspension)
 add_library(fcmcore STATIC
+  geometry/neighbor_skin.cpp
   geometry/periodic_box.cpp
   far_field/envelope_spreader.cpp
   far_field/fcm_options.cpp

@@ -14,12 +14,14 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "platform.h"
 #include "update.h"
@@ -27,6 +29,7 @@
 #include "fcm_near_field.h"
 
 #include "imposed_flow.h"
+#include "neighbor_skin.h"
 #include "suspension_solver.h"
 #include "traceless_basis.h"
 
@@ -73,7 +76,8 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
     lubrication_table(nullptr), lubrication_gap_floor(0.0), mu_user(0.0), order(AB4),
     converge_error(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
-    setup_logged(false), deform_fix(nullptr), advance_deferred(false)
+    setup_logged(false), virial(nullptr), warned_skin(false), deform_fix(nullptr),
+    advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -188,6 +192,11 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
 
+  // the virial of every force LAMMPS tallies (pair styles, bonds, fixes with fix_modify virial yes), for
+  // the total particle stress (total_stress)
+  id_virial = std::string(id) + "_virial";
+  virial = modify->add_compute(id_virial + " all pressure NULL virial");
+
   FixFCM::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -199,6 +208,7 @@ FixFCM::~FixFCM()
   if (copymode) return;
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
+  if (modify->get_compute_by_id(id_virial)) modify->delete_compute(id_virial);
   memory->destroy(state);
 }
 
@@ -260,6 +270,9 @@ void FixFCM::init()
                  f->id, f->style);
   }
   if (nhistory > 0 && history_dt != update->dt) nhistory = std::min(nhistory, 1);
+  virial = modify->get_compute_by_id(id_virial);
+  if (!virial)
+    error->all(FLERR, "Fix fcm {}: its compute {} was deleted; do not uncompute it", id, id_virial);
 
   // LAMMPS's own hydrodynamic pair styles would add the suspension's hydrodynamics a second time
   for (const char *style : {"lubricate", "brownian"})
@@ -319,9 +332,12 @@ void FixFCM::setup(int /*vflag*/)
   if (restored) {    // v, omega, S and the history at this step came from the restart file
     restored = false;
     solve(DESCRIBE);    // the set-up lines, before the first thermo output
+    total_stress();
+    check_skin();
     return;
   }
   solve(SETUP);
+  check_skin();
   push_history(true);
   // the set-up solve is reported apart: keep its totals, restart the step counters
   RunTiming steps;
@@ -530,7 +546,77 @@ void FixFCM::solve(Mode mode)
   for (int q = 0; q < 6; q++) vector[2 + q] = force->nktv2p * solution->bulk_stress[q];
   vector[8] = report.applies;
   vector[9] = solver->plan().lubrication ? static_cast<double>(pairs.size()) : 0.0;
+  total_stress();
   timing.seconds += platform::walltime() - start;
+}
+
+/* ----------------------------------------------------------------------
+   vector 11-16: the total particle stress, Batchelor's (1/V) sum_n (S_n - x_n F_n^P) for force-free
+   spheres (F^H = -F^P): eq. 78's stresslets (3-8; in FCM-LUB S of eq. 68 holds the lubrication's share,
+   so lubrication is not counted again) minus (1/V) sum_pairs r_ij F_ij of the interparticle forces F^P,
+   which is the virial LAMMPS tallies for the pair styles (the contact of fcm/lub, its lubrication being
+   in no force), bonds and fixes with fix_modify virial yes. LAMMPS's pressure is minus that stress:
+   sigma = sigma^S - P_virial.
+------------------------------------------------------------------------- */
+
+void FixFCM::total_stress()
+{
+  // LAMMPS tallies the virial on the steps its computes ask for: fix fcm asks for the next one (the set-up
+  // step is asked for by every run's set-up; one started without it, run ... pre no, may have no virial)
+  virial->addstep(update->ntimestep + 1);
+  if (update->vflag_global != update->ntimestep) {
+    for (int q = 0; q < 6; q++) vector[VECTOR_TOTAL + q] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  virial->compute_vector();
+  for (int q = 0; q < 6; q++)
+    vector[VECTOR_TOTAL + q] = vector[VECTOR_STRESSLET + q] - virial->vector[q];
+}
+
+/* ----------------------------------------------------------------------
+   at run set-up: is the neighbor skin large enough for the motion of the atoms and of the box corners
+   (fcm::skin_for_steps)? With distance checks the skin should keep the list valid for twice the first
+   check's interval, max(every, delay) (a rebuild at the first check is a dangerous build; the factor 2
+   leaves room for the disturbance velocities to grow); without, for the interval between builds.
+------------------------------------------------------------------------- */
+
+void FixFCM::check_skin()
+{
+  if (warned_skin) return;
+  double mine = 0.0, v_max = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit)
+      mine = std::max(mine, std::sqrt(atom->v[i][0] * atom->v[i][0] +
+                                      atom->v[i][1] * atom->v[i][1] +
+                                      atom->v[i][2] * atom->v[i][2]));
+  MPI_Allreduce(&mine, &v_max, 1, MPI_DOUBLE, MPI_MAX, world);
+  double corners[2] = {0.0, 0.0};
+  if (domain->deform_flag) fcm::fastest_corners(domain->h_rate, domain->h_ratelo, corners);
+  const int interval = std::max(neighbor->every, neighbor->delay);
+  const int steps = neighbor->dist_check ? 2 * interval : interval;
+  double needed = 0.0;
+  try {
+    needed = fcm::skin_for_steps(steps, update->dt, v_max, corners);
+  } catch (std::logic_error &e) {
+    error->all(FLERR, "Fix fcm: the neighbor skin check: {}", e.what());
+  }
+  if (neighbor->skin >= needed) return;
+  warned_skin = true;
+  if (comm->me != 0) return;
+  const double per_step = needed / steps;
+  const double unit = std::pow(10.0, std::floor(std::log10(needed)) - 1.0);
+  error->warning(FLERR,
+                 "Fix fcm: neighbor skin {} lasts {} step(s) between list rebuilds in this run (the "
+                 "atoms move up to {:.3g} and the box corners {:.3g} and {:.3g} per time unit; a skin "
+                 "lasts k steps if skin >= k dt (2 v_max + c_1 + c_2)); with neigh_modify every {} "
+                 "delay {} check {} {}: use neighbor {:.2g} or more (k = {})",
+                 neighbor->skin, static_cast<int>(std::floor(neighbor->skin / per_step)), v_max,
+                 corners[0], corners[1], neighbor->every, neighbor->delay,
+                 neighbor->dist_check ? "yes" : "no",
+                 neighbor->dist_check
+                     ? fmt::format("a rebuild within {} step(s) is a dangerous build", interval)
+                     : fmt::format("the lists are rebuilt every {} step(s)", interval),
+                 std::ceil(needed / unit) * unit, steps);
 }
 
 void FixFCM::post_run()

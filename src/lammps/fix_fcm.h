@@ -10,6 +10,7 @@
 #include "fix.h"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace fcm {
@@ -53,7 +54,8 @@ class FixFCM : public Fix {
 
  protected:
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
-  enum { NVECTOR = 10, RESTART_FORMAT = 2 };
+  // the global vector (NVECTOR values); restart files hold its first NVECTOR_RESTART, those of format 2
+  enum { NVECTOR = 16, NVECTOR_RESTART = 10, VECTOR_STRESSLET = 2, VECTOR_TOTAL = 10, RESTART_FORMAT = 2 };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
   // traceless basis, the velocity history (newest first: v, or in a deforming box the disturbance
   // velocity in fractional coordinates, H^-1 (v - u_inf)), and the unknowns of the solve before the
@@ -86,6 +88,9 @@ class FixFCM : public Fix {
   bool restored;         // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
+  std::string id_virial;         // the internal compute pressure NULL virial (the fix's ID + "_virial")
+  class Compute *virial;         // ... which fix fcm asks LAMMPS to tally on every step
+  bool warned_skin;              // the neighbor-skin warning is given once
 
   // where the time of a run went (reset at set-up, printed by post_run)
   // (the set-up solve apart: it starts cold and builds the tables, as LAMMPS's loop time leaves set-up out)
@@ -107,13 +112,14 @@ class FixFCM : public Fix {
   bool advance_deferred;        // this step's box advance waits for fix deform's flip
   double h_before_flip[6];      // the box (Domain::h) before that flip
 
-  void solve(bool describe_only = false);    // describe_only: plan and log the solve, do not run it
   // a step's solve; at set-up also the log lines, or those alone (DESCRIBE: after a restart)
   enum Mode { STEP, SETUP, DESCRIBE };
   void solve(Mode);
   void gather(const fcm::ImposedFlow &);
   fcm::NearPairs gather_pairs(const fcm::PeriodicBox &);
   fcm::ImposedFlow imposed_flow() const;
+  void total_stress();
+  void check_skin();
   void log_setup() const;
   void log_timing() const;
   void push_history(bool overwrite_newest);

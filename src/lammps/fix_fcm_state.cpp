@@ -57,12 +57,12 @@ int FixFCM::unpack_exchange(int nlocal, double *buf)
 // deforming box's history in x, y, z rather than in fractional coordinates.
 void FixFCM::write_restart(FILE *fp)
 {
-  double list[3 + NVECTOR] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
-  std::copy(vector, vector + NVECTOR, list + 3);
+  double list[3 + NVECTOR_RESTART] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
+  std::copy(vector, vector + NVECTOR_RESTART, list + 3);
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3 + NVECTOR, fp);
+    fwrite(list, sizeof(double), 3 + NVECTOR_RESTART, fp);
   }
 }
 
@@ -75,12 +75,12 @@ void FixFCM::restart(char *buf)
                      "Fix fcm: the restart file was written by an earlier fix fcm; its velocity "
                      "history is not used and Adams-Bashforth restarts from its first step");
     nhistory = 0;
-    std::copy(list + 2, list + 2 + NVECTOR, vector);
+    std::copy(list + 2, list + 2 + NVECTOR_RESTART, vector);
     return;
   }
   nhistory = static_cast<int>(list[1]);
   history_dt = list[2];
-  std::copy(list + 3, list + 3 + NVECTOR, vector);
+  std::copy(list + 3, list + 3 + NVECTOR_RESTART, vector);
   restored = true;
 }
 
