@@ -39,7 +39,10 @@ Estimators (per component i = y, z, averaged over particles and over all time or
 * D_i (MSD)  = slope / 2 of a straight-line fit of MSD_i(tau) over [t1, t2]  (eq. 82: sigma ~ 2 D t / a^2,
   i.e. the a^2 of eq. 80 is taken out; the intercept absorbs the early ballistic part, eq. 81)
   Lags go up to half the run; by default t1 = tc = 0.2 and t2 = 1.0 of that lag window.
-* bulk stress of eq. 78 from the thermo columns f_<fix>[3..8] of a LAMMPS log (xx yy zz xy xz yz).
+* the total particle stress from the thermo columns f_<fix>[11..16] of a LAMMPS log (xx yy zz xy xz yz):
+  eq. 78's stresslets (f_<fix>[3..8]) plus the interparticle forces' part -(1/V) sum r F (doc/fix_fcm.rst).
+  Logs written before fix fcm had those columns hold the stresslet part alone: name its columns with
+  --stress-columns f_hydro[3] ... f_hydro[8] (and remember the contact part is missing).
 
 Command line::
 
@@ -168,8 +171,9 @@ def thermo_rows(text):
 
 def read_stress_log(log_path, fix_id="hydro", columns=None):
     """(step, stress (n, 6)) from every thermo table of the log holding the six stress columns: `columns`
-    (xx yy zz xy xz yz, any thermo names: variables, computes), by default f_<fix>[3..8] (eq. 78)."""
-    names = list(columns) if columns else [f"f_{fix_id}[{k}]" for k in range(3, 9)]
+    (xx yy zz xy xz yz, any thermo names: variables, computes), by default f_<fix>[11..16] (the total
+    particle stress: eq. 78's stresslets plus the interparticle forces' part)."""
+    names = list(columns) if columns else [f"f_{fix_id}[{k}]" for k in range(11, 17)]
     steps, rows = [], []
     with open(log_path) as fh:
         table = thermo_rows(fh.read())
@@ -184,7 +188,8 @@ def read_stress_log(log_path, fix_id="hydro", columns=None):
         seen = sorted({k for row in table for k in row})
         raise ValueError(f"{log_path}: no thermo table with the columns {' '.join(names)}; its thermo "
                          f"columns are {' '.join(seen) or '(none)'}: name the six stress columns with "
-                         f"--stress-columns, or the fix with --fix-id")
+                         f"--stress-columns, or the fix with --fix-id (a log with f_{fix_id}[3..8] alone "
+                         f"has the stresslet part of the stress only, without the contact forces')")
     return np.array(steps), np.array(rows)
 
 
@@ -301,25 +306,29 @@ def plot_msd(res, a, path):
     fig, ax = plt.subplots(figsize=(5, 3.5))
     for name, _ in COMPONENTS:
         r = res[name]
-        ax.plot(res["tau"], r["msd"] / a**2, label=fr"$\sigma_{{X{name}}}$, D={r['D_msd']:.3g}")
+        line, = ax.plot(res["tau"], r["msd"] / a**2,
+                        label=fr"MSD$_{name}(\tau)/a^2 = \langle(Y_{name}(t+\tau)-Y_{name}(t))^2\rangle/a^2$")
         t1, t2, s, c = r["fit"]
         t = np.array([t1, t2])
-        ax.plot(t, (s * t + c) / a**2, "k--", lw=0.8)
+        ax.plot(t, (s * t + c) / a**2, "--", color=line.get_color(), lw=0.8,
+                label=fr"fit $(2 D_{name} \tau + c)/a^2$ on [{t1:.3g}, {t2:.3g}], $D_{name}$ = {r['D_msd']:.3g}")
     ax.set_xlabel(r"$\tau$")
-    ax.set_ylabel(r"$\langle (Y_i(\tau)-Y_i(0))^2\rangle / a^2$ (eq. 80)")
-    ax.legend()
+    ax.set_ylabel(r"$\sigma_{Xi}(\tau)$ = MSD$_i / a^2$ (eq. 80)")
+    ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
-def plot_stress(steps, stress, dt, path):
+def plot_stress(steps, stress, dt, path, columns=None):
+    """columns: the log's columns when named (--stress-columns), None for the total particle stress"""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(5, 3.5))
     for k, lab in enumerate(("xx", "yy", "zz", "xy", "xz", "yz")):
-        ax.plot(steps * dt, stress[:, k], label=fr"$\sigma^H_{{{lab}}}$")
+        ax.plot(steps * dt, stress[:, k], label=columns[k] if columns else fr"$\sigma^p_{{{lab}}}$")
     ax.set_xlabel("t")
-    ax.set_ylabel(r"$\langle\sigma^H\rangle = N_p \langle S\rangle / V$ (eq. 78)")
+    ax.set_ylabel("stress (columns of the log)" if columns else
+                  r"$\sigma^p = (N_p \langle S\rangle - \sum r F) / V$ (eq. 78 + contacts)")
     ax.legend(ncol=3, fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -331,7 +340,7 @@ def plot_stress(steps, stress, dt, path):
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("dump")
-    p.add_argument("--log", help="LAMMPS log with thermo columns f_<fix>[3..8] (bulk stress, eq. 78)")
+    p.add_argument("--log", help="LAMMPS log with thermo columns f_<fix>[11..16] (total particle stress)")
     p.add_argument("--radius", type=float, help="a of eq. 80 (default: mean radius column of the dump, else 1)")
     p.add_argument("--out", default="fcm", help="prefix of the PNGs (default fcm)")
     p.add_argument("--dt", type=float, help="timestep (default: the log's timestep line, else 0.005)")
@@ -341,7 +350,8 @@ def main(argv=None):
     p.add_argument("--fit-end", type=float, help="end of the MSD fit window (time units)")
     p.add_argument("--tl-max", type=float, help="upper limit of the integral of rho for T_L (time units)")
     p.add_argument("--stress-columns", nargs=6, metavar="COL",
-                   help="the log's six stress columns, xx yy zz xy xz yz (default f_<fix-id>[3..8])")
+                   help="the log's six stress columns, xx yy zz xy xz yz (default f_<fix-id>[11..16], the "
+                        "total particle stress; f_<fix-id>[3..8] is its stresslet part alone)")
     p.add_argument("--type", help="analyse the atoms of this type only (e.g. one size of a polydisperse run)")
     args = p.parse_args(argv)
     try:
@@ -385,9 +395,11 @@ def analyse_files(args):
     written = [f"{args.out}_vacf.png", f"{args.out}_msd.png", f"{args.out}_gxy.png"]
     if args.log:
         s_steps, stress = read_stress_log(args.log, args.fix_id, args.stress_columns)
-        plot_stress(s_steps, stress, dt, f"{args.out}_stress.png")
+        plot_stress(s_steps, stress, dt, f"{args.out}_stress.png", args.stress_columns)
         written.append(f"{args.out}_stress.png")
-        print("mean bulk stress (xx yy zz xy xz yz): " + " ".join(f"{v:.6g}" for v in stress.mean(axis=0)))
+        what = "columns " + " ".join(args.stress_columns) if args.stress_columns else "total particle stress"
+        print(f"mean bulk stress ({what}; xx yy zz xy xz yz): "
+              + " ".join(f"{v:.6g}" for v in stress.mean(axis=0)))
     print("wrote " + " ".join(written))
     return 0
 

@@ -8,7 +8,8 @@ usage: /usr/bin/python3 summary_sheared_suspension.py [log] [--from-strain S]
 Prints the seconds per step (LAMMPS's loop time over the steps), the PCG iterations and mobility applies
 per step, the smallest reduced gap eps_min = min (r - 2a)/a over the run (pair fcm/lub's c_cp[3]) with the
 step where it occurred, the largest overlap and regularised-pair counts (c_cp[1], c_cp[2]), the atoms at the
-start and the end, the box flips, and the mean bulk stress of eq. 78 (sigma_xy, N1, N2) over the window."""
+start and the end, the box flips, and the mean particle stress (sigma_xy, N1, N2) over the window: the total
+(f_hydro[11..16]) when the log has it, and the stresslet part of eq. 78 (f_hydro[3..8])."""
 import os
 import re
 import sys
@@ -55,11 +56,18 @@ def main(argv):
     window = [r for r in rows if r["v_strain"] >= start - 1e-12]
     if window:
         n = len(window)
-        sxy = sum(r["f_hydro[6]"] for r in window) / n
-        n1 = sum(r["f_hydro[3]"] - r["f_hydro[4]"] for r in window) / n
-        n2 = sum(r["f_hydro[4]"] - r["f_hydro[5]"] for r in window) / n
-        print(f"strain >= {start:g} ({n} rows): mean sigma_xy {sxy:.5g}, N1 = sxx - syy {n1:.5g}, "
-              f"N2 = syy - szz {n2:.5g} (stresslet part of eq. 78, units mu gammadot)")
+        # the total particle stress f_hydro[11..16] (stresslets and contacts); a log written before fix fcm
+        # had it holds the stresslet part f_hydro[3..8] alone
+        parts = [(3, "stresslet part of eq. 78")]
+        if all("f_hydro[11]" in r for r in window):
+            parts.insert(0, (11, "total: stresslets and contact forces"))
+        for first, what in parts:
+            xx, yy, zz, xy = (f"f_hydro[{first + k}]" for k in range(4))
+            sxy = sum(r[xy] for r in window) / n
+            n1 = sum(r[xx] - r[yy] for r in window) / n
+            n2 = sum(r[yy] - r[zz] for r in window) / n
+            print(f"strain >= {start:g} ({n} rows): mean sigma_xy {sxy:.5g}, N1 = sxx - syy {n1:.5g}, "
+                  f"N2 = syy - szz {n2:.5g} ({what}, units mu gammadot)")
     m = re.search(r"^FCM_RESULT .*$", text, re.M)
     if m:
         print(m.group(0))

@@ -214,7 +214,7 @@ class Synthetic(unittest.TestCase):
 
 class Messages(unittest.TestCase):
     def test_missing_stress_columns_and_named_ones(self):
-        # a log whose stress columns are not f_hydro[3..8]: a message naming what is there (no traceback),
+        # a log whose stress columns are not f_hydro[11..16]: a message naming what is there (no traceback),
         # and the same numbers through --stress-columns; the default windows are said
         need_tool()
         work = tempfile.mkdtemp(prefix="fcmana-")
@@ -229,14 +229,14 @@ class Messages(unittest.TestCase):
                               capture_output=True, text=True, timeout=120)
         self.assertEqual(proc.returncode, 2, proc.stdout + proc.stderr)
         self.assertNotIn("Traceback", proc.stderr)
-        self.assertIn("no thermo table with the columns f_hydro[3]", proc.stderr)
+        self.assertIn("no thermo table with the columns f_hydro[11]", proc.stderr)
         self.assertIn("v_sxy", proc.stderr)
         self.assertIn("--stress-columns", proc.stderr)
         proc = subprocess.run([PY, TOOL, "ou.dump", "--log", "log.lammps", "--out", "m", "--stress-columns",
                                "v_sxx", "v_syy", "v_szz", "v_sxy", "v_sxz", "v_syz"], cwd=work,
                               capture_output=True, text=True, timeout=120)
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
-        mean = re.search(r"mean bulk stress \(xx yy zz xy xz yz\): (.*)$", proc.stdout, re.M).group(1).split()
+        mean = re.search(r"mean bulk stress \(columns v_sxx .*; xx yy zz xy xz yz\): (.*)$", proc.stdout, re.M).group(1).split()
         for k, v in enumerate(mean):
             expect = sum(r[k + 1] for r in rows) / len(rows)
             self.assertAlmostEqual(float(v), expect, delta=1e-5 * max(1.0, abs(expect)), msg=f"column {k}")
@@ -280,7 +280,7 @@ fix shear all deform 1 xy erate 1.0 remap v flip yes
 fix hydro all fcm mu 1.0 grid 24 24 24 tol 1e-4
 timestep 0.01
 thermo 1
-thermo_style custom step f_hydro[1] f_hydro[3] f_hydro[4] f_hydro[5] f_hydro[6] f_hydro[7] f_hydro[8]
+thermo_style custom step f_hydro[1] f_hydro[11] f_hydro[12] f_hydro[13] f_hydro[14] f_hydro[15] f_hydro[16]
 dump d all custom 1 out.dump {columns}
 dump_modify d sort id format float %.10g
 run 20
@@ -321,7 +321,7 @@ for p, v in zip(ts.positions, ts.velocities):
             want = [row["xu"] - lo[0], row["yu"] - lo[1], row["zu"] - lo[2], row["vx"], row["vy"], row["vz"]]
             for g, w in zip(got, want):
                 self.assertAlmostEqual(g, w, delta=1e-5 * max(1.0, abs(w)))
-        # the tool runs on it, with the log's stress columns
+        # the tool runs on it, with the log's total stress columns (its default)
         out = run_tool(["out.dump", "--log", "log.lammps", "--out", "shear", "--gammadot", "1"], run.workdir)
         print(out)
         self.assertIn("dt 0.01", out)
@@ -335,8 +335,9 @@ for p, v in zip(ts.positions, ts.velocities):
                                        msg=f"{key}_{name}")
         rows = run.thermo()
         self.assertEqual(len(rows), 21)
-        mean = [sum(r[f"f_hydro[{k}]"] for r in rows) / len(rows) for k in range(3, 9)]
-        printed = [float(w) for w in out.split("mean bulk stress (xx yy zz xy xz yz):")[1].split()[:6]]
+        mean = [sum(r[f"f_hydro[{k}]"] for r in rows) / len(rows) for k in range(11, 17)]
+        printed = [float(w) for w in
+                   out.split("mean bulk stress (total particle stress; xx yy zz xy xz yz):")[1].split()[:6]]
         scale = max(abs(m) for m in mean)
         self.assertGreater(scale, 0.0)
         for k, (p, m) in enumerate(zip(printed, mean)):
