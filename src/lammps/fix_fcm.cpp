@@ -586,9 +586,9 @@ void FixFCM::check_skin()
   double mine = 0.0, v_max = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
-      mine = std::max(mine, std::sqrt(atom->v[i][0] * atom->v[i][0] +
-                                      atom->v[i][1] * atom->v[i][1] +
-                                      atom->v[i][2] * atom->v[i][2]));
+      mine = std::max(mine,
+                      std::sqrt(atom->v[i][0] * atom->v[i][0] + atom->v[i][1] * atom->v[i][1] +
+                                atom->v[i][2] * atom->v[i][2]));
   MPI_Allreduce(&mine, &v_max, 1, MPI_DOUBLE, MPI_MAX, world);
   double corners[2] = {0.0, 0.0};
   if (domain->deform_flag) fcm::fastest_corners(domain->h_rate, domain->h_ratelo, corners);
@@ -605,18 +605,18 @@ void FixFCM::check_skin()
   if (comm->me != 0) return;
   const double per_step = needed / steps;
   const double unit = std::pow(10.0, std::floor(std::log10(needed)) - 1.0);
-  error->warning(FLERR,
-                 "Fix fcm: neighbor skin {} lasts {} step(s) between list rebuilds in this run (the "
-                 "atoms move up to {:.3g} and the box corners {:.3g} and {:.3g} per time unit; a skin "
-                 "lasts k steps if skin >= k dt (2 v_max + c_1 + c_2)); with neigh_modify every {} "
-                 "delay {} check {} {}: use neighbor {:.2g} or more (k = {})",
-                 neighbor->skin, static_cast<int>(std::floor(neighbor->skin / per_step)), v_max,
-                 corners[0], corners[1], neighbor->every, neighbor->delay,
-                 neighbor->dist_check ? "yes" : "no",
-                 neighbor->dist_check
-                     ? fmt::format("a rebuild within {} step(s) is a dangerous build", interval)
-                     : fmt::format("the lists are rebuilt every {} step(s)", interval),
-                 std::ceil(needed / unit) * unit, steps);
+  error->warning(
+      FLERR,
+      "Fix fcm: neighbor skin {} lasts {} step(s) between list rebuilds in this run (the "
+      "atoms move up to {:.3g} and the box corners {:.3g} and {:.3g} per time unit; a skin "
+      "lasts k steps if skin >= k dt (2 v_max + c_1 + c_2)); with neigh_modify every {} "
+      "delay {} check {} {}: use neighbor {:.2g} or more (k = {})",
+      neighbor->skin, static_cast<int>(std::floor(neighbor->skin / per_step)), v_max, corners[0],
+      corners[1], neighbor->every, neighbor->delay, neighbor->dist_check ? "yes" : "no",
+      neighbor->dist_check
+          ? fmt::format("a rebuild within {} step(s) is a dangerous build", interval)
+          : fmt::format("the lists are rebuilt every {} step(s)", interval),
+      std::ceil(needed / unit) * unit, steps);
 }
 
 void FixFCM::post_run()

@@ -55,7 +55,13 @@ class FixFCM : public Fix {
  protected:
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
   // the global vector (NVECTOR values); restart files hold its first NVECTOR_RESTART, those of format 2
-  enum { NVECTOR = 16, NVECTOR_RESTART = 10, VECTOR_STRESSLET = 2, VECTOR_TOTAL = 10, RESTART_FORMAT = 2 };
+  enum {
+    NVECTOR = 16,
+    NVECTOR_RESTART = 10,
+    VECTOR_STRESSLET = 2,
+    VECTOR_TOTAL = 10,
+    RESTART_FORMAT = 2
+  };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
   // traceless basis, the velocity history (newest first: v, or in a deforming box the disturbance
   // velocity in fractional coordinates, H^-1 (v - u_inf)), and the unknowns of the solve before the
@@ -88,9 +94,9 @@ class FixFCM : public Fix {
   bool restored;         // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
-  std::string id_virial;         // the internal compute pressure NULL virial (the fix's ID + "_virial")
-  class Compute *virial;         // ... which fix fcm asks LAMMPS to tally on every step
-  bool warned_skin;              // the neighbor-skin warning is given once
+  std::string id_virial;    // the internal compute pressure NULL virial (the fix's ID + "_virial")
+  class Compute *virial;    // ... which fix fcm asks LAMMPS to tally on every step
+  bool warned_skin;         // the neighbor-skin warning is given once
 
   // where the time of a run went (reset at set-up, printed by post_run)
   // (the set-up solve apart: it starts cold and builds the tables, as LAMMPS's loop time leaves set-up out)
