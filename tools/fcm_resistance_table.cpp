@@ -1,13 +1,16 @@
 // fcm_resistance_table: FCM two-sphere resistance functions for a size ratio lambda, in the format of
 // potentials/fcm_resistance_equal.table (src/core/near_field/fcm_resistance_table.h).
 //
-//   fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E]
+//   fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E] [--digits D]
 //
-// Evaluates the closed-form FCM pair mobility in an unbounded fluid (src/core/unbounded/fcm_pair_mobility.h) at N
+// Evaluates the closed-form FCM pair mobility in an unbounded fluid (src/core/near_field/fcm_pair_mobility.h) at N
 // gaps eps in (0, E] (default 160 gaps, E = 0.8), inverts it, projects the resistance matrix onto Kim &
 // Karrila's tensor forms, converts to the table's normalisation (Yeo & Maxey's), fits eq. 45 by least
 // squares and writes the table (to OUTPUT, default standard output); the fit's residuals go to standard
-// error. lambda = 1 gives the 22 functions of the 11 and 12 blocks, other lambdas all 44.
+// error, with the acceptance level of ACCEPTED_FIT_RESIDUAL. lambda = 1 gives the 22 functions of the 11
+// and 12 blocks, other lambdas all 44; D decimals (default 8; 20 keeps every bit of the fit's doubles).
+// pair_style fcm/lub generates the same functions itself, with the default N and E, for the ratios its
+// table file lacks: a file is needed only for other fits.
 // "fcm_resistance_table 1 --samples 200 --eps-max 1" reproduces Yeo & Maxey's Tables 1 and 3 (their
 // fit's sampling, inferred); the default fits the range the lubrication cutoff r < 2.8 a uses.
 
@@ -29,7 +32,8 @@ namespace {
 
 void usage()
 {
-  std::fprintf(stderr, "usage: fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E]\n");
+  std::fprintf(stderr, "usage: fcm_resistance_table LAMBDA [OUTPUT] [--samples N] [--eps-max E] "
+                       "[--digits D]\n");
 }
 
 }    // namespace
@@ -38,7 +42,7 @@ int main(int argc, char **argv)
 {
   try {
     double lambda = 0.0, eps_max = 0.8;
-    int samples = 160;
+    int samples = 160, digits = 8;
     std::string output;
     int positional = 0;
     for (int i = 1; i < argc; i++) {
@@ -48,6 +52,8 @@ int main(int argc, char **argv)
         return 0;
       } else if (a == "--samples" && i + 1 < argc) {
         samples = static_cast<int>(fcm::parse_number(argv[++i], "--samples"));
+      } else if (a == "--digits" && i + 1 < argc) {
+        digits = static_cast<int>(fcm::parse_number(argv[++i], "--digits"));
       } else if (a == "--eps-max" && i + 1 < argc) {
         eps_max = fcm::parse_number(argv[++i], "--eps-max");
       } else if (positional == 0) {
@@ -59,7 +65,7 @@ int main(int argc, char **argv)
         return 2;
       }
     }
-    if (positional == 0 || !(lambda > 0.0)) {
+    if (positional == 0 || !(lambda > 0.0) || digits < 1 || digits > 30) {
       usage();
       return 2;
     }
@@ -93,9 +99,9 @@ int main(int argc, char **argv)
     std::snprintf(line, sizeof line, "# Fit: max |fit - FCM| over the gaps = %.2e (%s)\n#\n", worst,
                   worst_name.c_str());
     text << line;
-    fcm::FcmResistanceTable(fit.functions).write(text);
-    std::fprintf(stderr, "fcm_resistance_table: max residual of the fit %.2e (%s)\n", worst,
-                 worst_name.c_str());
+    fcm::FcmResistanceTable(fit.functions).write(text, digits);
+    std::fprintf(stderr, "fcm_resistance_table: max residual of the fit %.2e (%s), acceptance level %.0e\n",
+                 worst, worst_name.c_str(), fcm::ACCEPTED_FIT_RESIDUAL);
 
     if (output.empty()) {
       std::cout << text.str();

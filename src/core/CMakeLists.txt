@@ -1,10 +1,11 @@
 # The numerics core: namespace fcm, no LAMMPS header. One folder per half of the method and its laws:
 #   geometry/    the periodic cell, the traceless basis, tensor symbols
 #   far_field/   the FCM mobility: envelopes, spreading, the spectral Stokes solve (eq. 1-31)
-#   near_field/  two-sphere resistances, the FCM tables, R^L of a pair, the near pairs (eq. 39-45)
+#   near_field/  two-sphere resistances, the FCM tables and their generator, R^L of a pair, the near
+#                pairs (eq. 39-45)
 #   contact/     the contact laws (eq. 70, 76)
 #   suspension/  one step's solve: imposed flow, the PCGs (eq. 33, 43-61), the plan, the warm start
-#   unbounded/   reference solutions in an unbounded fluid and the table generator (off the plugin)
+#   unbounded/   reference solutions in an unbounded fluid (off the plugin)
 set(core_folders geometry far_field near_field contact suspension)
 add_library(fcmcore STATIC
   geometry/periodic_box.cpp
@@ -12,6 +13,9 @@ add_library(fcmcore STATIC
   far_field/fcm_options.cpp
   far_field/mobility.cpp
   far_field/spectral_stokes.cpp
+  near_field/fcm_pair_mobility.cpp
+  near_field/fcm_resistance_fit.cpp
+  near_field/fcm_resistance_library.cpp
   near_field/fcm_resistance_table.cpp
   near_field/lubrication_model.cpp
   near_field/near_pairs.cpp
@@ -36,12 +40,9 @@ if(FCM_NATIVE)
   target_compile_options(fcmcore PUBLIC -march=native)
 endif()
 
-# Unbounded-fluid computations that no run needs: the closed-form FCM pair mobility, the generator of
-# the FCM resistance tables (tools/fcm_resistance_table) and spheres in a linear flow (the seed's
-# few-body results). Kept off the plugin's link path.
+# Unbounded-fluid computations that no run needs: spheres in a linear flow (the seed's few-body
+# results, on the closed-form FCM pair mobility of near_field/). Kept off the plugin's link path.
 add_library(fcmunbounded STATIC
-  unbounded/fcm_pair_mobility.cpp
-  unbounded/fcm_resistance_fit.cpp
   unbounded/pair_trajectory.cpp
 )
 target_include_directories(fcmunbounded PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/unbounded)

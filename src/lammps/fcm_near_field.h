@@ -10,10 +10,12 @@
 
 #include "lmptype.h"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace fcm {
-class FcmResistanceTable;
+class FcmResistanceLibrary;
 }
 
 namespace LAMMPS_NS {
@@ -26,8 +28,9 @@ class FCMNearField {
     double separation[3];
   };
 
-  // The FCM resistance functions of the lubrication corrections (eq. 45), null with lubrication off.
-  virtual const fcm::FcmResistanceTable *lubrication_table() const = 0;
+  // The FCM resistance functions of the lubrication corrections (eq. 45): the table file's and those
+  // generated at init for the size ratios of the radii present; null with lubrication off.
+  virtual std::shared_ptr<fcm::FcmResistanceLibrary> lubrication_functions() const = 0;
   // The reduced gap below which the lubrication functions are held (lubrication_model.h).
   virtual double lubrication_gap_floor() const = 0;
   // The pairs within the lubrication cutoff in this rank's current neighbor list, each once over all
@@ -37,6 +40,11 @@ class FCMNearField {
  protected:
   ~FCMNearField() = default;
 };
+
+// Logs the size ratios set up in functions since the last call (who: "Pair fcm/lub" or "Fix fcm";
+// when: at which point), on rank 0; every rank calls it, so that every rank marks them logged.
+void log_new_size_ratios(class LAMMPS *lmp, const char *who, fcm::FcmResistanceLibrary &functions,
+                         const std::string &when);
 
 }    // namespace LAMMPS_NS
 

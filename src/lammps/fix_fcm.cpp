@@ -25,6 +25,7 @@
 #include "update.h"
 
 #include "fcm_near_field.h"
+#include "fcm_resistance_library.h"
 
 #include "imposed_flow.h"
 #include "suspension_solver.h"
@@ -71,7 +72,7 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
 
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
-    lubrication_table(nullptr), lubrication_gap_floor(0.0), mu_user(0.0), order(AB4),
+    lubrication_gap_floor(0.0), mu_user(0.0), order(AB4),
     converge_error(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
     setup_logged(false), deform_fix(nullptr), advance_deferred(false)
 {
@@ -297,19 +298,21 @@ void FixFCM::init()
 
   // the near field's settings, from the pair style that supplies it (its init_style came first)
   near_field = dynamic_cast<FCMNearField *>(force->pair_match("fcm/lub", 1));
-  const fcm::FcmResistanceTable *table = near_field ? near_field->lubrication_table() : nullptr;
-  if (!table) {
+  // (a model kept from the run before keeps the exact series of its size ratios)
+  std::shared_ptr<fcm::FcmResistanceLibrary> functions =
+      near_field ? near_field->lubrication_functions() : nullptr;
+  if (!functions) {
     near_field = nullptr;
     solver->without_lubrication();
-  } else if (table != lubrication_table ||
+  } else if (functions != lubrication_functions ||
              near_field->lubrication_gap_floor() != lubrication_gap_floor) {
     try {
-      solver->with_lubrication(*table, near_field->lubrication_gap_floor());
+      solver->with_lubrication(functions, near_field->lubrication_gap_floor());
     } catch (std::logic_error &e) {
       error->all(FLERR, "Fix fcm: {}", e.what());
     }
   }
-  lubrication_table = table;
+  lubrication_functions = functions;
   lubrication_gap_floor = near_field ? near_field->lubrication_gap_floor() : 0.0;
 }
 
@@ -472,6 +475,10 @@ void FixFCM::solve(Mode mode)
   } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
+  if (lubrication_functions)
+    log_new_size_ratios(lmp, "Fix fcm", *lubrication_functions,
+                        fmt::format("for the near pairs' new size ratios at step {}",
+                                    update->ntimestep));
   if (mode != STEP) {
     if (!setup_logged) log_setup();
     setup_logged = true;

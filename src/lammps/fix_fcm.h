@@ -16,7 +16,7 @@ namespace fcm {
 class SuspensionSolver;
 struct SuspensionOptions;
 class ImposedFlow;
-class FcmResistanceTable;
+class FcmResistanceLibrary;
 struct NearPairs;
 struct PeriodicBox;
 }    // namespace fcm
@@ -72,8 +72,8 @@ class FixFCM : public Fix {
   std::unique_ptr<fcm::SuspensionOptions> options;
   std::unique_ptr<fcm::SuspensionSolver> solver;
   class FCMNearField *near_field;    // the pair style that supplies lubrication pairs, or null
-  const fcm::FcmResistanceTable
-      *lubrication_table;    // the table the solver's model was built from
+  std::shared_ptr<fcm::FcmResistanceLibrary>
+      lubrication_functions;    // the FCM functions the solver's model was built from
   double lubrication_gap_floor;
   double mu_user;        // viscosity as given (pressure x time units)
   int order;             // Integrator

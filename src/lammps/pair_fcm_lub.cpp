@@ -18,9 +18,12 @@
 
 #include "contact_dance.h"
 #include "contact_exponential.h"
+#include "fcm_resistance_fit.h"
+#include "fcm_resistance_library.h"
 #include "fcm_resistance_table.h"
 #include "lubrication_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -30,6 +33,9 @@ using namespace LAMMPS_NS;
 static constexpr double DEFAULT_GAP_MIN = 1.0e-4;
 static constexpr double DEFAULT_LUB_GAP_MIN = 1.0e-6;
 static const char *DEFAULT_TABLE = "fcm_resistance_equal.table";
+// at most this many size ratios are set up from the radii at init (10 distinct radii, about 1 s of fits);
+// with more (continuous polydispersity) a ratio is set up when a near pair first has it
+static constexpr int MAX_INIT_RATIOS = 45;
 
 /* ---------------------------------------------------------------------- */
 
@@ -83,16 +89,16 @@ template <class Visit> void PairFCMLub::for_each_pair_within_cutoff(Visit &&visi
   }
 }
 
-const fcm::FcmResistanceTable *PairFCMLub::lubrication_table() const
+std::shared_ptr<fcm::FcmResistanceLibrary> PairFCMLub::lubrication_functions() const
 {
-  return lub_table.get();
+  return lub_functions;
 }
 
 // a pair seen by two ranks (newton off, ghost j) is handed over by the rank owning the lower tag
 void PairFCMLub::lubrication_pairs(std::vector<NearPair> &pairs) const
 {
   pairs.clear();
-  if (!lub_table) return;
+  if (!lub_functions) return;
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int newton_pair = force->newton_pair;
@@ -201,6 +207,7 @@ void PairFCMLub::settings(int narg, char **arg)
   lubrication = 1;
   table_file = DEFAULT_TABLE;
   lub_gap_min = DEFAULT_LUB_GAP_MIN;
+  lub_functions.reset();    // the table is read again at the next init
   int iarg = 1;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "contact") == 0) {
@@ -319,8 +326,12 @@ void PairFCMLub::init_style()
       error->one(FLERR, "Pair fcm/lub: atom {} has radius {}; every sphere needs a positive radius",
                  atom->tag[i], atom->radius[i]);
 
-  lub_table.reset();
-  if (lubrication) read_lubrication_table();
+  if (!lubrication)
+    lub_functions.reset();
+  else {
+    if (!lub_functions) read_lubrication_table();
+    resolve_size_ratios();
+  }
   if (comm->me == 0) {
     const std::string law = contact ? contact->describe() : std::string("no contact force");
     if (!lubrication)
@@ -333,7 +344,8 @@ void PairFCMLub::init_style()
     else
       utils::logmesg(lmp,
                      "Pair fcm/lub: {}; lubrication corrections R_exact - R_FCM (eq. 44) for "
-                     "r < {} a_mean, FCM functions from {}, held below gap {}\n",
+                     "r < {} a_mean, FCM functions from {} or generated (above), held below gap "
+                     "{}\n",
                      law, cut_reduced, table_file, lub_gap_min);
   }
 }
@@ -361,10 +373,54 @@ void PairFCMLub::read_lubrication_table()
   }
   try {
     fcm::LubricationModel::check_gap_floor(lub_gap_min);
-    lub_table = std::make_unique<fcm::FcmResistanceTable>(fcm::FcmResistanceTable::read(path));
+    lub_functions =
+        std::make_shared<fcm::FcmResistanceLibrary>(fcm::FcmResistanceTable::read(path), table_file);
   } catch (std::exception &e) {
     error->all(FLERR, "Pair fcm/lub: {}", e.what());
   }
+}
+
+/* ----------------------------------------------------------------------
+   the FCM functions of every size ratio the radii present can pair into (the big radius over the
+   small one, within the exact series' range): the file's, or generated now. The radii are gathered
+   from every rank, so every rank sets up the same ratios and an error is raised on all of them.
+------------------------------------------------------------------------- */
+
+void PairFCMLub::resolve_size_ratios()
+{
+  std::vector<double> mine(atom->radius, atom->radius + atom->nlocal);
+  std::sort(mine.begin(), mine.end());
+  mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+  const int count = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; r++) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> radii(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, radii.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, world);
+  std::sort(radii.begin(), radii.end());
+  radii.erase(std::unique(radii.begin(), radii.end()), radii.end());
+
+  const double distinct = static_cast<double>(radii.size());
+  if (distinct * (distinct - 1.0) / 2.0 + 1.0 > MAX_INIT_RATIOS) {
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "Pair fcm/lub: {} distinct radii: the FCM resistance functions of a size ratio "
+                     "are taken from {} or generated when a near pair first has it (fix fcm logs "
+                     "them)\n",
+                     radii.size(), table_file);
+    return;
+  }
+  try {
+    lub_functions->pair_functions(1.0);
+    for (size_t i = 0; i < radii.size(); i++)
+      for (size_t j = i + 1; j < radii.size(); j++)
+        if (radii[j] / radii[i] <= fcm::ExactResistance::kMaxSizeRatio)
+          lub_functions->pair_functions(radii[j] / radii[i]);
+  } catch (std::exception &e) {
+    error->all(FLERR, "Pair fcm/lub: {}", e.what());
+  }
+  log_new_size_ratios(lmp, "Pair fcm/lub", *lub_functions, "for the size ratios of the radii present");
 }
 
 double PairFCMLub::init_one(int i, int j)
@@ -458,5 +514,27 @@ void PairFCMLub::read_restart_settings(FILE *fp)
   MPI_Bcast(&lubrication, 1, MPI_INT, 0, world);
   MPI_Bcast(&offset_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&lub_gap_min, 1, MPI_DOUBLE, 0, world);
+  lub_functions.reset();
   build_contact_law();
+}
+
+/* ----------------------------------------------------------------------
+   the log line of the size ratios set up since the last one, and a warning for each generated ratio
+   whose fit residual exceeds the acceptance level (rank 0)
+------------------------------------------------------------------------- */
+
+void LAMMPS_NS::log_new_size_ratios(LAMMPS *lmp, const char *who,
+                                    fcm::FcmResistanceLibrary &functions, const std::string &when)
+{
+  const std::vector<fcm::FcmResistanceLibrary::Ratio> ratios = functions.take_new();
+  if (ratios.empty() || lmp->comm->me != 0) return;
+  utils::logmesg(lmp, "{}: FCM resistance functions (eq. 45) {}: {}\n", who, when,
+                 functions.describe(ratios));
+  for (const auto &r : ratios)
+    if (r.generated && r.residual > fcm::ACCEPTED_FIT_RESIDUAL)
+      lmp->error->warning(FLERR,
+                          "{}: the generated FCM resistance functions of size ratio {} fit FCM "
+                          "only to {:.2e} ({}), above the acceptance level {:.0e} "
+                          "(doc/pair_fcm_lub.rst); give that ratio in the resistance file",
+                          who, r.lambda, r.residual, r.worst, fcm::ACCEPTED_FIT_RESIDUAL);
 }

@@ -17,7 +17,7 @@
 
 namespace fcm {
 class ContactLaw;
-class FcmResistanceTable;
+class FcmResistanceLibrary;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
@@ -40,7 +40,7 @@ class PairFCMLub : public Pair, public FCMNearField {
   void read_restart_settings(FILE *) override;
 
   // FCMNearField
-  const fcm::FcmResistanceTable *lubrication_table() const override;
+  std::shared_ptr<fcm::FcmResistanceLibrary> lubrication_functions() const override;
   double lubrication_gap_floor() const override { return lub_gap_min; }
   void lubrication_pairs(std::vector<NearPair> &pairs) const override;
 
@@ -54,8 +54,8 @@ class PairFCMLub : public Pair, public FCMNearField {
   int lubrication;            // 1 if lubrication corrections are requested
   std::string table_file;     // FCM resistance functions (eq. 45, Tables 1, 3)
   double lub_gap_min;         // lubrication functions held below this gap
-  std::unique_ptr<fcm::FcmResistanceTable>
-      lub_table;    // read at init_style when lubrication is on
+  std::shared_ptr<fcm::FcmResistanceLibrary>
+      lub_functions;    // the table file, read at the first init, and the ratios generated since
   std::unique_ptr<fcm::ContactLaw> contact;
   double *maxrad;    // per-type largest radius, for init_one()
   bool warned_overlap;
@@ -63,6 +63,7 @@ class PairFCMLub : public Pair, public FCMNearField {
   void allocate();
   void build_contact_law();
   void read_lubrication_table();
+  void resolve_size_ratios();
   template <class Visit> void for_each_pair_within_cutoff(Visit &&visit) const;
   double energy_offset(double a_mean) const;
 };

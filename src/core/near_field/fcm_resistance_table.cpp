@@ -66,14 +66,12 @@ namespace {
     throw std::invalid_argument("FCM resistance table: unknown function name '" + name + "'");
   }
 
-  // size ratios match to 1e-5 relative: tables written with 6 digits (0.333333) still serve radii 1 and
-  // 3, and the functions change by about as little as the ratio over such a difference
-  bool same_lambda(double a, double b)
-  {
-    return std::fabs(a - b) <= 1e-5 * std::max(std::fabs(a), std::fabs(b));
-  }
-
 }    // namespace
+
+bool same_size_ratio(double a, double b)
+{
+  return std::fabs(a - b) <= 1e-5 * std::max(std::fabs(a), std::fabs(b));
+}
 
 std::vector<std::string> fcm_resistance_names(const std::string &block_a,
                                               const std::string &block_b)
@@ -106,7 +104,7 @@ FcmResistanceTable::FcmResistanceTable(std::vector<ResistancePolynomial> functio
     decode(functions_[i].name);
     for (size_t j = 0; j < i; j++)
       if (functions_[j].name == functions_[i].name &&
-          same_lambda(functions_[j].lambda, functions_[i].lambda))
+          same_size_ratio(functions_[j].lambda, functions_[i].lambda))
         throw std::invalid_argument("FCM resistance table: " + functions_[i].name + " given twice");
   }
 }
@@ -146,7 +144,7 @@ FcmResistanceTable FcmResistanceTable::parse(std::istream &in, const std::string
     if (!(p.lambda > 0.0)) throw std::runtime_error(where + ": lambda must be > 0");
     for (int k = 0; k < 5; k++) p.c[k] = parse_number(tokens[2 + k], where);
     for (const auto &q : functions)
-      if (q.name == p.name && same_lambda(q.lambda, p.lambda))
+      if (q.name == p.name && same_size_ratio(q.lambda, p.lambda))
         throw std::runtime_error(where + ": " + p.name + " at lambda " + tokens[1] +
                                  " given twice");
     functions.push_back(p);
@@ -158,7 +156,7 @@ FcmResistanceTable FcmResistanceTable::parse(std::istream &in, const std::string
 bool FcmResistanceTable::contains(const std::string &name, double lambda) const
 {
   for (const auto &p : functions_)
-    if (p.name == name && same_lambda(p.lambda, lambda)) return true;
+    if (p.name == name && same_size_ratio(p.lambda, lambda)) return true;
   return false;
 }
 
@@ -166,7 +164,7 @@ const ResistancePolynomial &FcmResistanceTable::function(const std::string &name
                                                          double lambda) const
 {
   for (const auto &p : functions_)
-    if (p.name == name && same_lambda(p.lambda, lambda)) return p;
+    if (p.name == name && same_size_ratio(p.lambda, lambda)) return p;
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.10g", lambda);
   throw std::out_of_range("FCM resistance table: no function " + name + " at lambda " + buffer);
@@ -190,8 +188,8 @@ FcmPairFunctions FcmResistanceTable::pair_functions(double lambda) const
         char buffer[160];
         std::snprintf(buffer, sizeof buffer,
                       "FCM resistance table: no function %s at lambda %.10g nor %s at 1/lambda "
-                      "%.10g; generate them with fcm_resistance_table %.10g",
-                      name.c_str(), lambda, mirror.c_str(), 1.0 / lambda, lambda);
+                      "%.10g",
+                      name.c_str(), lambda, mirror.c_str(), 1.0 / lambda);
         throw std::out_of_range(buffer);
       }
       out.functions_[k] = function(mirror, 1.0 / lambda);

@@ -33,6 +33,10 @@
 
 namespace fcm {
 
+// Size ratios match to 1e-5 relative: tables written with 6 digits (0.333333) still serve radii 1 and
+// 3, and the functions change by about as little as the ratio over such a difference.
+bool same_size_ratio(double a, double b);
+
 // One function of the table.
 struct ResistancePolynomial {
   std::string name;    // X11A ... Z22M

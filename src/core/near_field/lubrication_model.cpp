@@ -3,14 +3,22 @@
 #include "resistance_scalars.h"
 
 #include <cmath>
+#include <utility>
 #include <stdexcept>
 
 namespace fcm {
 
-LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floor) :
-    fcm_(std::move(fcm_table)), gap_floor_(gap_floor)
+LubricationModel::LubricationModel(std::shared_ptr<FcmResistanceLibrary> fcm_functions,
+                                   double gap_floor) :
+    fcm_(std::move(fcm_functions)), gap_floor_(gap_floor)
 {
   check_gap_floor(gap_floor);
+  if (!fcm_) throw std::invalid_argument("the lubrication model needs FCM resistance functions");
+}
+
+LubricationModel::LubricationModel(FcmResistanceTable fcm_table, double gap_floor) :
+    LubricationModel(std::make_shared<FcmResistanceLibrary>(std::move(fcm_table)), gap_floor)
+{
 }
 
 void LubricationModel::check_gap_floor(double gap_floor)
@@ -22,11 +30,12 @@ void LubricationModel::check_gap_floor(double gap_floor)
 const LubricationModel::SizeRatio &LubricationModel::size_ratio(double lambda) const
 {
   auto it = ratios_.find(lambda);
+  // the exact series first: it refuses ratios beyond its range before an FCM fit is made for them
   if (it == ratios_.end())
     it = ratios_
              .emplace(lambda,
                       std::make_unique<SizeRatio>(
-                          SizeRatio{ExactResistance(lambda), fcm_.pair_functions(lambda)}))
+                          SizeRatio{ExactResistance(lambda), fcm_->pair_functions(lambda)}))
              .first;
   return *it->second;
 }

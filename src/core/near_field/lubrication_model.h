@@ -1,6 +1,6 @@
 /* The lubrication correction of one pair, R^L = R_2B(exact) - R_2B(FCM) (Yeo & Maxey 2010, eq. 44-45):
    the exact two-sphere resistance (resistance_exact.h) minus the FCM two-sphere resistance fitted by
-   eq. 45 (fcm_resistance_table.h), both assembled with Kim & Karrila's tensor forms (pair_tensors.h) in
+   eq. 45 (fcm_resistance_library.h: the table file's, or generated for a ratio it lacks), both assembled with Kim & Karrila's tensor forms (pair_tensors.h) in
    the convention (F, T, S) = R (V - V_inf, Omega - Omega_inf, -E_inf).
 
    Gaps: eps = 2 (r - a1 - a2) / (a1 + a2). Pairs with eps beyond the fit range of the FCM functions
@@ -10,7 +10,7 @@
 #ifndef FCM_LUBRICATION_MODEL_H
 #define FCM_LUBRICATION_MODEL_H
 
-#include "fcm_resistance_table.h"
+#include "fcm_resistance_library.h"
 #include "pair_tensors.h"
 #include "resistance_exact.h"
 
@@ -24,12 +24,15 @@ class LubricationModel {
  public:
   static constexpr double FIT_RANGE = 0.8;    // eps range of the FCM resistance fits
 
-  // Throws std::invalid_argument unless gap_floor > 0 (check_gap_floor).
+  // The FCM functions from fcm_functions, shared with the pair style that logs its ratios (or of a
+  // table alone). Throws std::invalid_argument unless gap_floor > 0 (check_gap_floor).
+  LubricationModel(std::shared_ptr<FcmResistanceLibrary> fcm_functions, double gap_floor);
   LubricationModel(FcmResistanceTable fcm_table, double gap_floor);
   static void check_gap_floor(double gap_floor);
 
   // R^L for radii a1, a2 and separation r (vector from sphere 1 to sphere 2), viscosity mu; zero beyond
-  // the fit range. Throws std::out_of_range when the table has no functions for a2/a1.
+  // the fit range. The FCM functions of a new size ratio a2/a1 are taken from the library (generated
+  // there when its file lacks them); throws what check_size_ratio() throws.
   PairMatrix correction(double a1, double a2, const double r[3], double mu) const;
 
   // For a pair below the gap floor, whose R^L is that of the floor's separation r_h = (a1 + a2)(1 +
@@ -40,11 +43,14 @@ class LubricationModel {
   std::array<double, 6> held_flow_shift(double a1, double a2, const double r[3],
                                         const double grad[9]) const;
 
-  // Throws what correction() would for the size ratio a2/a1: std::out_of_range when the table has no
-  // functions for it, std::invalid_argument beyond the exact series' range.
+  // Sets up the size ratio a2/a1, so that correction() will not throw for it: std::invalid_argument
+  // beyond the exact series' range (resistance_exact.h) or for a file that holds part of the ratio's
+  // FCM functions (fcm_resistance_library.h).
   void check_size_ratio(double a1, double a2) const { size_ratio(a2 / a1); }
 
   double gap_floor() const { return gap_floor_; }
+  // the source of each FCM size ratio set up so far
+  const std::shared_ptr<FcmResistanceLibrary> &fcm_functions() const { return fcm_; }
 
  private:
   // both resistances of one size ratio, set up on first use
@@ -54,7 +60,7 @@ class LubricationModel {
   };
   const SizeRatio &size_ratio(double lambda) const;
 
-  FcmResistanceTable fcm_;
+  std::shared_ptr<FcmResistanceLibrary> fcm_;
   double gap_floor_;
   mutable std::map<double, std::unique_ptr<SizeRatio>> ratios_;
 };

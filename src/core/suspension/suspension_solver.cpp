@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 namespace fcm {
 
@@ -37,6 +38,12 @@ SuspensionSolver::SuspensionSolver(MPI_Comm comm, const SuspensionOptions &optio
 }
 
 SuspensionSolver::~SuspensionSolver() = default;
+
+void SuspensionSolver::with_lubrication(std::shared_ptr<FcmResistanceLibrary> fcm_functions,
+                                        double gap_floor)
+{
+  lubrication_ = std::make_unique<LubricationModel>(std::move(fcm_functions), gap_floor);
+}
 
 void SuspensionSolver::with_lubrication(const FcmResistanceTable &table, double gap_floor)
 {

@@ -80,8 +80,11 @@ class SuspensionSolver {
   SuspensionSolver(MPI_Comm comm, const SuspensionOptions &options);
   ~SuspensionSolver();
 
-  // Lubrication corrections R^L = R_exact - R_FCM (eq. 44) from the FCM functions of table, held below
-  // gap_floor (lubrication_model.h); without a call (or after without_lubrication()) there are none.
+  // Lubrication corrections R^L = R_exact - R_FCM (eq. 44) from the FCM functions of fcm_functions (a
+  // table file's, and those generated for the ratios the file lacks; shared with the caller, which
+  // logs the ratios prepare() meets) or of a table alone, held below gap_floor (lubrication_model.h);
+  // without a call (or after without_lubrication()) there are none.
+  void with_lubrication(std::shared_ptr<FcmResistanceLibrary> fcm_functions, double gap_floor);
   void with_lubrication(const FcmResistanceTable &table, double gap_floor);
   void without_lubrication();
   bool lubrication() const { return lubrication_ != nullptr; }
@@ -89,10 +92,10 @@ class SuspensionSolver {
   // The configuration of the following solve (pairs: canonical_near_pairs, the same on every rank):
   // validates the box, the imposed flow and the spheres (finite positions, forces and torques and
   // positive radii, else InvalidSphere; the smallest resolved by the grid: a/dx >= 1 for the smallest, dx the
-  // spacing the tilted grid resolves), checks that the lubrication model covers every near pair's size
-  // ratio, and decides the plan; throws std::invalid_argument (std::out_of_range for a size ratio the
-  // table lacks) with what is wrong and what to do. Every rank passes the same data, so every rank
-  // throws the same.
+  // spacing the tilted grid resolves), sets up every near pair's size ratio in the lubrication model
+  // (generating the FCM functions of a ratio the table lacks), and decides the plan; throws
+  // std::invalid_argument with what is wrong and what to do. Every rank passes the same data, so every
+  // rank throws the same and generates the same.
   // Warnings for the log (a coarse grid) are in warnings() until the next call.
   const SolvePlan &prepare(const PeriodicBox &box, const Suspension &spheres,
                            const ImposedFlow &flow, const NearPairs &pairs);

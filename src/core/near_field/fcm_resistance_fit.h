@@ -1,7 +1,8 @@
 /* The generator of the FCM resistance tables (Yeo & Maxey 2010, section 3.1, eq. 45): the FCM
    two-sphere resistance from the closed-form pair mobility of an unbounded fluid (fcm_pair_mobility.h),
-   and the quartic fits of fcm_resistance_table.h to it, for any size ratio. Offline: used by
-   tools/fcm_resistance_table and the tests, not by a run (library fcmunbounded). */
+   and the quartic fits of fcm_resistance_table.h to it, for any size ratio. A run fits the ratios its
+   table file lacks with it (fcm_resistance_library.h); tools/fcm_resistance_table writes the same
+   functions to a file. */
 
 #ifndef FCM_FCM_RESISTANCE_FIT_H
 #define FCM_FCM_RESISTANCE_FIT_H
@@ -9,6 +10,7 @@
 #include "fcm_resistance_table.h"
 #include "resistance_scalars.h"
 
+#include <string>
 #include <vector>
 
 namespace fcm {
@@ -32,6 +34,21 @@ struct FcmResistanceFit {
   double max_projection_residual = 0.0;       // worst residual of the projections
 };
 FcmResistanceFit fit_fcm_resistance(double lambda, int samples = 160, double eps_max = 0.8);
+
+/* The acceptance level of a fit's residual, max over the functions and gaps of |fit - FCM| in the
+   table's normalisation (functions of order 1). The default fit gives 1.5e-3 at lambda = 1 to 1.1,
+   falling with lambda (1.1e-3 at 1.4, 3.4e-4 at 2, 1.4e-4 at 4, 5.6e-5 at 10; doc/stability.md,
+   section 3); the paper's own quartics for lambda = 1 (Tables 1 and 3) are 3.8e-3 from FCM on the same
+   range. A residual above the level means the quartic of eq. 45 no longer represents FCM as well as
+   the generator does anywhere in 0.1 <= lambda <= 10. */
+constexpr double ACCEPTED_FIT_RESIDUAL = 2e-3;
+
+// The largest residual of a fit and the function it belongs to.
+struct FitWorst {
+  double residual = 0.0;
+  std::string name;
+};
+FitWorst worst_residual(const FcmResistanceFit &fit);
 
 }    // namespace fcm
 

@@ -80,4 +80,12 @@ FcmResistanceFit fit_fcm_resistance(double lambda, int samples, double eps_max)
   return fit;
 }
 
+FitWorst worst_residual(const FcmResistanceFit &fit)
+{
+  FitWorst out;
+  for (size_t f = 0; f < fit.functions.size(); f++)
+    if (fit.max_residual[f] > out.residual) out = {fit.max_residual[f], fit.functions[f].name};
+  return out;
+}
+
 }    // namespace fcm
