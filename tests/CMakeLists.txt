@@ -7,6 +7,7 @@ add_executable(test_core
   core/test_envelope_split.cpp
   core/test_envelope_spreader.cpp
   core/test_fcm_pair_mobility.cpp
+  core/test_fcm_resistance_library.cpp
   core/test_fcm_resistance_table.cpp
   core/test_lubrication_seed.cpp
   core/test_lubrication_solver.cpp

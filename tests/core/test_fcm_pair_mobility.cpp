@@ -1,4 +1,4 @@
-// The closed-form FCM two-sphere mobility in an unbounded fluid (src/core/unbounded/fcm_pair_mobility.h): the
+// The closed-form FCM two-sphere mobility in an unbounded fluid (src/core/near_field/fcm_pair_mobility.h): the
 // regression numbers of ../shared/reference/resistance_functions.md section 2.4, the isolated-sphere
 // self terms, finite differences and series/closed-form continuity of the radial functions, the
 // symmetry pattern of eq. 28, point-multipole far fields, and agreement with the periodic spectral

@@ -49,7 +49,7 @@ void FcmResistanceLibrary::check_complete_or_absent(double lambda) const
     return std::string(text);
   };
   char ratio[32];
-  std::snprintf(ratio, sizeof ratio, "%.17g", lambda >= 1.0 ? lambda : 1.0 / lambda);
+  std::snprintf(ratio, sizeof ratio, "%.15g", lambda >= 1.0 ? lambda : 1.0 / lambda);
   throw std::invalid_argument(source_ + " holds " + std::to_string(held) +
                               " functions at size ratio " + number(lambda) +
                               " or its inverse but not all (" + missing +
