@@ -373,8 +373,8 @@ void PairFCMLub::read_lubrication_table()
   }
   try {
     fcm::LubricationModel::check_gap_floor(lub_gap_min);
-    lub_functions =
-        std::make_shared<fcm::FcmResistanceLibrary>(fcm::FcmResistanceTable::read(path), table_file);
+    lub_functions = std::make_shared<fcm::FcmResistanceLibrary>(fcm::FcmResistanceTable::read(path),
+                                                                table_file);
   } catch (std::exception &e) {
     error->all(FLERR, "Pair fcm/lub: {}", e.what());
   }
@@ -404,11 +404,12 @@ void PairFCMLub::resolve_size_ratios()
   const double distinct = static_cast<double>(radii.size());
   if (distinct * (distinct - 1.0) / 2.0 + 1.0 > MAX_INIT_RATIOS) {
     if (comm->me == 0)
-      utils::logmesg(lmp,
-                     "Pair fcm/lub: {} distinct radii: the FCM resistance functions of a size ratio "
-                     "are taken from {} or generated when a near pair first has it (fix fcm logs "
-                     "them)\n",
-                     radii.size(), table_file);
+      utils::logmesg(
+          lmp,
+          "Pair fcm/lub: {} distinct radii: the FCM resistance functions of a size ratio "
+          "are taken from {} or generated when a near pair first has it (fix fcm logs "
+          "them)\n",
+          radii.size(), table_file);
     return;
   }
   try {
@@ -420,7 +421,8 @@ void PairFCMLub::resolve_size_ratios()
   } catch (std::exception &e) {
     error->all(FLERR, "Pair fcm/lub: {}", e.what());
   }
-  log_new_size_ratios(lmp, "Pair fcm/lub", *lub_functions, "for the size ratios of the radii present");
+  log_new_size_ratios(lmp, "Pair fcm/lub", *lub_functions,
+                      "for the size ratios of the radii present");
 }
 
 double PairFCMLub::init_one(int i, int j)

@@ -24,11 +24,13 @@ const std::string kPaperTable = FCM_SOURCE_DIR "/potentials/fcm_resistance_equal
 const std::string kRatio2Table = FCM_SOURCE_DIR "/potentials/fcm_resistance_ratio2.table";
 
 // every scalar of the two resistances, exactly
-void expect_same(const fcm::PairResistance &a, const fcm::PairResistance &b, const std::string &what)
+void expect_same(const fcm::PairResistance &a, const fcm::PairResistance &b,
+                 const std::string &what)
 {
   for (const std::string blk : {"11", "12", "21", "22"})
     for (const auto &name : fcm::fcm_resistance_names(blk, blk))
-      EXPECT_EQ(fcm::kim_karrila_scalar(a, name), fcm::kim_karrila_scalar(b, name)) << name << " " << what;
+      EXPECT_EQ(fcm::kim_karrila_scalar(a, name), fcm::kim_karrila_scalar(b, name))
+          << name << " " << what;
 }
 
 }    // namespace
@@ -41,8 +43,8 @@ TEST(FcmResistanceLibrary, GeneratedRatioIsTheToolsFit)
   for (double eps : {1e-6, 0.05, 0.4, 0.8}) {
     expect_same(library.pair_functions(1.4).evaluate(eps), tool.kim_karrila_pair(eps, 1.4), "1.4");
     // the pair seen from the big sphere: the same fit through the parity rule
-    expect_same(library.pair_functions(1.0 / 1.4).evaluate(eps), tool.kim_karrila_pair(eps, 1.0 / 1.4),
-                "1/1.4");
+    expect_same(library.pair_functions(1.0 / 1.4).evaluate(eps),
+                tool.kim_karrila_pair(eps, 1.0 / 1.4), "1/1.4");
   }
   ASSERT_EQ(library.ratios().size(), 1u);    // one set serves 1.4 and 1/1.4
   const fcm::FcmResistanceLibrary::Ratio &r = library.ratios()[0];
@@ -82,7 +84,8 @@ TEST(FcmResistanceLibrary, FileRatiosTakePrecedence)
   // a table without lambda = 1 gets it generated: the 22 functions of the fit, the rest by parity
   fcm::FcmResistanceLibrary only2(fcm::FcmResistanceTable(fcm::fit_fcm_resistance(2.0).functions));
   const fcm::FcmResistanceTable equal(fcm::fit_fcm_resistance(1.0).functions);
-  expect_same(only2.pair_functions(1.0).evaluate(0.3), equal.kim_karrila_pair(0.3, 1.0), "generated 1");
+  expect_same(only2.pair_functions(1.0).evaluate(0.3), equal.kim_karrila_pair(0.3, 1.0),
+              "generated 1");
 }
 
 TEST(FcmResistanceLibrary, PartialFileRatioIsRefused)
@@ -98,7 +101,8 @@ TEST(FcmResistanceLibrary, PartialFileRatioIsRefused)
       ADD_FAILURE() << "no error for a ratio the file holds in part";
     } catch (const std::invalid_argument &e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find("mixed.table holds 1 functions at size ratio"), std::string::npos) << what;
+      EXPECT_NE(what.find("mixed.table holds 1 functions at size ratio"), std::string::npos)
+          << what;
       EXPECT_NE(what.find("fcm_resistance_table 1.4"), std::string::npos) << what;
     }
   EXPECT_THROW(library.pair_functions(0.0), std::invalid_argument);
@@ -118,7 +122,8 @@ TEST(FcmResistanceLibrary, LubricationModelGeneratesWhatAPairNeeds)
     const double d = (a1 + a2) * 1.15 / std::sqrt(1.0 + 0.64 + 0.09);    // eps = 0.3
     const double r[3] = {d, 0.8 * d, -0.3 * d};
     model.check_size_ratio(a1, a2);
-    const fcm::PairMatrix a = model.correction(a1, a2, r, 1.3), b = concatenated.correction(a1, a2, r, 1.3);
+    const fcm::PairMatrix a = model.correction(a1, a2, r, 1.3),
+                          b = concatenated.correction(a1, a2, r, 1.3);
     EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0) << a1 << " " << a2;
     EXPECT_GT(a.cwiseAbs().maxCoeff(), 0.0);
   }
@@ -135,15 +140,17 @@ TEST(FcmResistanceLibrary, LogTextSummarisesManyRatios)
   library.pair_functions(1.0);
   library.pair_functions(1.4);
   const std::string few = library.describe(library.take_new());
-  EXPECT_NE(few.find("from equal: 1; generated (fit residual max |fit - FCM|, acceptance 2e-03): 1.4 "
-                     "(1.12e-03 X12A) in"),
-            std::string::npos)
+  EXPECT_NE(
+      few.find("from equal: 1; generated (fit residual max |fit - FCM|, acceptance 2e-03): 1.4 "
+               "(1.12e-03 X12A) in"),
+      std::string::npos)
       << few;
   for (int k = 0; k < 9; k++) library.pair_functions(1.5 + 0.01 * k);
   const std::string many = library.describe(library.take_new());
-  EXPECT_NE(many.find("generated (fit residual max |fit - FCM|, acceptance 2e-03): 9 ratios from 1.5 to "
-                      "1.58, largest residual"),
-            std::string::npos)
+  EXPECT_NE(
+      many.find("generated (fit residual max |fit - FCM|, acceptance 2e-03): 9 ratios from 1.5 to "
+                "1.58, largest residual"),
+      std::string::npos)
       << many;
 }
 

@@ -58,13 +58,23 @@ class Adversarial(unittest.TestCase):
         return text
 
     # class 1: an error that arises on one rank must stop every rank, with its message; size ratios
-    # the tables lack are found at set-up, collectively
+    # beyond the exact series' range, and a table that holds part of a ratio, are found at set-up,
+    # collectively (a ratio the table lacks altogether is generated: test_polydisperse_tables.py)
     def test_size_ratio_without_table_stops_every_rank(self):
-        for ratio, fragment in ((10.0, "no function"), (20.0, "size ratio")):
-            script = box(40.0) + sphere(1, (10, 20, 20), 1.0) + sphere(2, (10 + 1.05 * (1 + ratio), 20, 20), ratio) + \
-                "pair_style fcm/lub 2.8\npair_coeff * *\nfix push all addforce 0.1 0 0\n" \
+        def scene(ratio, extra=""):
+            return box(40.0) + sphere(1, (10, 20, 20), 1.0) + sphere(2, (10 + 1.05 * (1 + ratio), 20, 20), ratio) + \
+                f"pair_style fcm/lub 2.8{extra}\npair_coeff * *\nfix push all addforce 0.1 0 0\n" \
                 "fix hydro all fcm mu 1 grid 48 48 48\nrun 1\n"
-            self.expect_error(script, fragment, ranks=(1, 2, 3))
+        self.expect_error(scene(20.0), "size ratio", ranks=(1, 2, 3))
+        with open(os.path.join(os.environ.get("FCM_SOURCE_DIR", "."), "potentials",
+                               "fcm_resistance_equal.table")) as fh:
+            partial = fh.read() + "X11A 3 1 0 0 0 0\n"
+        work = tempfile.mkdtemp(prefix="fcmadv-")
+        with open(os.path.join(work, "partial.table"), "w") as fh:
+            fh.write(partial)
+        text = self.expect_error(scene(3.0, f" resistance {work}/partial.table"), "holds 1 functions at size ratio 3",
+                                 ranks=(1, 2, 3))
+        self.assertIn("fcm_resistance_table 3 writes them", text)
 
     # class 2: inputs that would make the envelopes vanish (the row recurrence underflows past 38 sigma)
     def test_truncation_beyond_what_the_spreader_can_represent(self):

@@ -60,9 +60,11 @@ void FcmResistanceLibrary::check_complete_or_absent(double lambda) const
 FcmPairFunctions FcmResistanceLibrary::pair_functions(double lambda)
 {
   if (!(std::isfinite(lambda) && lambda > 0.0))
-    throw std::invalid_argument("FCM resistance functions: the size ratio must be positive and finite");
+    throw std::invalid_argument(
+        "FCM resistance functions: the size ratio must be positive and finite");
   const double ratio = lambda >= 1.0 ? lambda : 1.0 / lambda;
-  if (const FcmResistanceTable *fitted = find_generated(ratio)) return fitted->pair_functions(lambda);
+  if (const FcmResistanceTable *fitted = find_generated(ratio))
+    return fitted->pair_functions(lambda);
   try {
     FcmPairFunctions out = file_.pair_functions(lambda);
     if (!find(ratio)) ratios_.push_back({ratio, false, 0.0, std::string(), 0.0});
@@ -113,9 +115,10 @@ std::string FcmResistanceLibrary::describe(const std::vector<Ratio> &ratios) con
           number("%.2e", r->residual) + " " + r->worst + ")";
   }
   if (generated.size() > 8) {
-    const auto [low, high] = std::minmax_element(
-        generated.begin(), generated.end(),
-        [](const Ratio *a, const Ratio *b) { return a->lambda < b->lambda; });
+    const auto [low, high] =
+        std::minmax_element(generated.begin(), generated.end(), [](const Ratio *a, const Ratio *b) {
+          return a->lambda < b->lambda;
+        });
     fitted = std::to_string(generated.size()) + " ratios from " + number("%.10g", (*low)->lambda) +
         " to " + number("%.10g", (*high)->lambda) + ", largest residual " +
         number("%.2e", worst->residual) + " (" + worst->worst + " at " +

@@ -31,11 +31,11 @@ class FcmResistanceLibrary {
  public:
   // Where the functions of one ratio came from.
   struct Ratio {
-    double lambda = 1.0;        // >= 1: the big radius over the small one
-    bool generated = false;     // false: from the table file
-    double residual = 0.0;      // generated: the fit's max |fit - FCM| (ACCEPTED_FIT_RESIDUAL)
-    std::string worst;          // generated: the function of that residual
-    double seconds = 0.0;       // generated: the fit's wall-clock time
+    double lambda = 1.0;       // >= 1: the big radius over the small one
+    bool generated = false;    // false: from the table file
+    double residual = 0.0;     // generated: the fit's max |fit - FCM| (ACCEPTED_FIT_RESIDUAL)
+    std::string worst;         // generated: the function of that residual
+    double seconds = 0.0;      // generated: the fit's wall-clock time
   };
 
   // The file's functions (source: its name, for messages). A table converts to a library that has

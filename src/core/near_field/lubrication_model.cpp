@@ -3,14 +3,15 @@
 #include "resistance_scalars.h"
 
 #include <cmath>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 namespace fcm {
 
 LubricationModel::LubricationModel(std::shared_ptr<FcmResistanceLibrary> fcm_functions,
                                    double gap_floor) :
-    fcm_(std::move(fcm_functions)), gap_floor_(gap_floor)
+    fcm_(std::move(fcm_functions)),
+    gap_floor_(gap_floor)
 {
   check_gap_floor(gap_floor);
   if (!fcm_) throw std::invalid_argument("the lubrication model needs FCM resistance functions");
