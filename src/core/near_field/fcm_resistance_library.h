@@ -12,9 +12,10 @@
    ask alike on every rank (LubricationModel: the canonical near pairs; pair fcm/lub: the gathered
    radii), so that an error here is thrown on every rank.
 
-   Cost of a generated ratio: one fit, about 25 ms (70 ms on a loaded 2-core machine), against about
-   60 ms (150 ms) for the exact series of the same ratio (resistance_exact.h), which LubricationModel
-   sets up for every ratio whatever the source of its FCM functions. */
+   Cost of a generated ratio: one fit, about 25 ms (70 ms measured on a loaded 2-core machine), against
+   about twice that for the exact series of the same ratio (153 ms under the same load,
+   resistance_exact.h), which LubricationModel sets up for every ratio whatever the source of its FCM
+   functions (doc/stability.md, section 3). */
 
 #ifndef FCM_FCM_RESISTANCE_LIBRARY_H
 #define FCM_FCM_RESISTANCE_LIBRARY_H
