@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(test_core
   core/main.cpp
   core/test_contact_laws.cpp
+  core/test_contact_relaxation.cpp
   core/test_envelope_split.cpp
   core/test_envelope_spreader.cpp
   core/test_fcm_pair_mobility.cpp

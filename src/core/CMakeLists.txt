@@ -24,6 +24,7 @@ add_library(fcmcore STATIC
   near_field/resistance_exact.cpp
   contact/contact_dance.cpp
   contact/contact_exponential.cpp
+  contact/contact_relaxation.cpp
   suspension/imposed_flow.cpp
   suspension/lubrication_solver.cpp
   suspension/preconditioned_cg.cpp

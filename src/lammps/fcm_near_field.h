@@ -15,6 +15,7 @@
 #include <vector>
 
 namespace fcm {
+class ContactLaw;
 class FcmResistanceLibrary;
 }
 
@@ -33,6 +34,8 @@ class FCMNearField {
   virtual std::shared_ptr<fcm::FcmResistanceLibrary> lubrication_functions() const = 0;
   // The reduced gap below which the lubrication functions are held (lubrication_model.h).
   virtual double lubrication_gap_floor() const = 0;
+  // The contact law between the spheres, null with contact none (for the time-step guard).
+  virtual const fcm::ContactLaw *contact_law() const = 0;
   // The pairs within the lubrication cutoff in this rank's current neighbor list, each once over all
   // ranks. Valid between the force computation of a step and its end (the ghosts are current).
   virtual void lubrication_pairs(std::vector<NearPair> &pairs) const = 0;

@@ -29,6 +29,8 @@
 #include "fcm_near_field.h"
 #include "fcm_resistance_library.h"
 
+#include "adams_bashforth.h"
+#include "contact_relaxation.h"
 #include "imposed_flow.h"
 #include "neighbor_skin.h"
 #include "suspension_solver.h"
@@ -75,8 +77,9 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
 
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
-    lubrication_gap_floor(0.0), mu_user(0.0), order(AB4),
-    converge_error(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
+    lubrication_gap_floor(0.0), mu_user(0.0), order(AB4), guard_flag(1), guard_order(AB4),
+    warned_stiffness(false), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
+    history_dt(0.0), restored(false),
     setup_logged(false), virial(nullptr), warned_skin(false), deform_fix(nullptr),
     advance_deferred(false)
 {
@@ -135,6 +138,10 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
         order = AB4;
       else
         error->all(FLERR, "Fix fcm integrator {} unknown: use euler, ab2 or ab4", v);
+      iarg += 2;
+    } else if (key == "guard") {
+      need(1, "guard");
+      guard_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "split") {
       need(1, "split");
@@ -222,6 +229,7 @@ int FixFCM::setmask()
 
 void FixFCM::init()
 {
+  warned_stiffness = false;
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix fcm requires atom_style sphere (radius, omega, torque)");
   if (domain->dimension != 3) error->all(FLERR, "Fix fcm requires a 3d simulation");
@@ -481,6 +489,7 @@ void FixFCM::solve(Mode mode)
   const double pair_start = platform::walltime();
   if (near_field) pairs = gather_pairs(box);
   timing.pair_seconds += platform::walltime() - pair_start;
+  guard_time_step(pairs);
 
   // the checks and the plan use the same gathered data on every rank: their errors are collective
   try {
@@ -698,5 +707,48 @@ void FixFCM::log_setup() const
 
 double FixFCM::compute_vector(int i)
 {
+  if (i == VECTOR_ORDER) return std::min({nhistory + 1, order, guard_order});
   return vector[i];
+}
+
+/* ----------------------------------------------------------------------
+   The time-step guard: the fastest gap relaxation among the near pairs (fcm::gap_relaxation_rate), as
+   the stiffness number r dt (vector 17), and the highest Adams-Bashforth order whose stability interval
+   holds it with a safety factor of 1/2 (the rate is a two-sphere estimate). initial_integrate takes at
+   most that order; having used a lower one, the history beyond it is dropped, so the order climbs back
+   one step at a time as after a start (a velocity history across a contact is no polynomial to
+   extrapolate). A stiffness number beyond Euler's interval is warned about, once per run.
+------------------------------------------------------------------------- */
+
+void FixFCM::guard_time_step(const fcm::NearPairs &pairs)
+{
+  constexpr double SAFETY = 0.5;
+  const fcm::ContactLaw *law = near_field ? near_field->contact_law() : nullptr;
+  double rate = 0.0;
+  size_t stiffest = 0;
+  if (law) {
+    const fcm::GapRelaxation fluid{options->mobility.viscosity, true, lubrication_gap_floor};
+    for (size_t p = 0; p < pairs.size(); p++) {
+      const double *d = &pairs.separation[3 * p];
+      const double a1 = gradius[pairs.first[p]], a2 = gradius[pairs.second[p]];
+      const double a_mean = 0.5 * (a1 + a2);
+      const double eps = (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - a1 - a2) / a_mean;
+      const double r = fcm::gap_relaxation_rate(*law, eps, a_mean, fluid);
+      if (r > rate) rate = r, stiffest = p;
+    }
+  }
+  const double number = rate * update->dt;
+  vector[VECTOR_STIFFNESS] = number;
+  guard_order = guard_flag ? fcm::stable_adams_bashforth_order(number, order, SAFETY) : order;
+  const double limit = SAFETY * fcm::kAdamsBashforthStability[guard_order - 1];
+  if (number <= limit || warned_stiffness) return;
+  warned_stiffness = true;
+  if (comm->me != 0) return;
+  error->warning(FLERR,
+                 "Fix fcm: step {}: the contact force of atoms {} and {} relaxes their gap at a rate "
+                 "{:.3g} per time unit, a stiffness number r dt = {:.3g} beyond what {} steps hold "
+                 "({:.3g}; doc/stability.md); use a timestep below {:.3g}{} or a larger gapmin",
+                 update->ntimestep, gtag[pairs.first[stiffest]], gtag[pairs.second[stiffest]], rate,
+                 number, guard_order == 1 ? "Euler" : "Adams-Bashforth", limit, limit / rate,
+                 guard_flag ? "" : ", fix fcm guard yes");
 }

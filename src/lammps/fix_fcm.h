@@ -56,10 +56,12 @@ class FixFCM : public Fix {
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
   // the global vector (NVECTOR values); restart files hold its first NVECTOR_RESTART, those of format 2
   enum {
-    NVECTOR = 16,
+    NVECTOR = 18,
     NVECTOR_RESTART = 10,
     VECTOR_STRESSLET = 2,
     VECTOR_TOTAL = 10,
+    VECTOR_STIFFNESS = 16,
+    VECTOR_ORDER = 17,
     RESTART_FORMAT = 2
   };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
@@ -85,6 +87,9 @@ class FixFCM : public Fix {
   double lubrication_gap_floor;
   double mu_user;        // viscosity as given (pressure x time units)
   int order;             // Integrator
+  int guard_flag;        // lower the Adams-Bashforth order on steps too stiff for it
+  int guard_order;       // the highest order the contact stiffness of the last solve allows
+  bool warned_stiffness;    // the stiffness warning is given once per run
   int converge_error;    // 1: a PCG that does not converge is an error, 0: a warning
   int flow_flag;         // user gave a constant velocity gradient
   double flow[9];        // g_ij row-major, u_inf_i = g_ij x_j
@@ -126,6 +131,7 @@ class FixFCM : public Fix {
   fcm::ImposedFlow imposed_flow() const;
   void total_stress();
   void check_skin();
+  void guard_time_step(const fcm::NearPairs &);
   void log_setup() const;
   void log_timing() const;
   void push_history(bool overwrite_newest);

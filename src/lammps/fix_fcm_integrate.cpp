@@ -37,7 +37,8 @@ void FixFCM::reset_dt()
 }
 
 /* ----------------------------------------------------------------------
-   x(n+1) = x(n) + dt sum_k beta_k w(n-k), w the stored velocities (push_history).
+   x(n+1) = x(n) + dt sum_k beta_k w(n-k), w the stored velocities (push_history), of the order the
+   integrator keyword and the time-step guard allow.
 
    In a box deformed by fix deform (remap v) the particles move in fractional coordinates, lamda = H^-1
    (x - lo), where the imposed flow is the box's own motion: d lamda/dt = H^-1 (v - u_inf), and w is that
@@ -53,7 +54,9 @@ void FixFCM::reset_dt()
 
 void FixFCM::initial_integrate(int /*vflag*/)
 {
-  const int used = std::min(nhistory, order);
+  // the time-step guard's order (guard_time_step); the history beyond a lower order is dropped
+  const int used = std::min({nhistory, order, guard_order});
+  nhistory = used;
   const double *beta = used > 0 ? fcm::kAdamsBashforth[used - 1] : nullptr;
   const double dt = update->dt;
   double **x = atom->x;

@@ -42,6 +42,7 @@ class PairFCMLub : public Pair, public FCMNearField {
   // FCMNearField
   std::shared_ptr<fcm::FcmResistanceLibrary> lubrication_functions() const override;
   double lubrication_gap_floor() const override { return lub_gap_min; }
+  const fcm::ContactLaw *contact_law() const override { return contact.get(); }
   void lubrication_pairs(std::vector<NearPair> &pairs) const override;
 
  protected:

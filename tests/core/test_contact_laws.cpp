@@ -1,5 +1,5 @@
-// Contact laws of Yeo & Maxey 2010 (eq. 70, eq. 76): the formulas as printed, limits, F = -dU/dr by
-// finite differences, the regularisation below gap_min, and dumb inputs.
+// Contact laws of Yeo & Maxey 2010 (eq. 70, eq. 76): the formulas as printed, limits, F = -dU/dr and
+// k = -dF/deps by finite differences, the regularisation below gap_min, and dumb inputs.
 
 #include "contact_dance.h"
 #include "contact_exponential.h"
@@ -33,6 +33,12 @@ double fd_force(const fcm::ContactLaw &law, double eps, double a_mean, double h)
   const double up = law.evaluate(eps + h / a_mean, a_mean).energy;
   const double down = law.evaluate(eps - h / a_mean, a_mean).energy;
   return -(up - down) / (2.0 * h);
+}
+
+// -dF/deps by a central difference
+double fd_stiffness(const fcm::ContactLaw &law, double eps, double h)
+{
+  return -(law.evaluate(eps + h, 1.0).force - law.evaluate(eps - h, 1.0).force) / (2.0 * h);
 }
 
 }    // namespace
@@ -77,23 +83,48 @@ TEST(ExponentialContact, ForceIsMinusEnergyGradient)
   }
 }
 
-TEST(ExponentialContact, RegularisedBelowGapMinAndInOverlap)
+TEST(ExponentialContact, StiffnessIsMinusForceGradient)
 {
-  const double gap_min = 1e-3;
-  const fcm::ExponentialContact law(1.0, 100.0, gap_min);
-  const double held = eq76(1.0, 100.0, gap_min);
+  for (double tau : {10.0, 100.0, 1000.0}) {
+    const fcm::ExponentialContact law(1.0, tau, 1e-5);
+    for (double eps : {2e-4, 1e-3, 0.01, 0.05, 0.2}) {
+      const double k = law.evaluate(eps, 1.0).stiffness;
+      EXPECT_GT(k, 0.0);
+      EXPECT_NEAR(fd_stiffness(law, eps, 1e-4 * std::min(eps, 1.0 / tau)), k, 1e-6 * k)
+          << "tau " << tau << " eps " << eps;
+    }
+  }
+  // tau eps << 1: F -> F_ref / eps, k -> F_ref / eps^2
+  const fcm::ExponentialContact law(2.0, 50.0, 1e-9);
+  EXPECT_NEAR(law.evaluate(1e-7, 1.0).stiffness * 1e-14 / 2.0, 1.0, 1e-5);
+}
+
+TEST(ExponentialContact, TangentBelowGapMinAndInOverlap)
+{
+  const double gap_min = 1e-3, f_ref = 1.0, tau = 100.0;
+  const fcm::ExponentialContact law(f_ref, tau, gap_min);
+  const double f0 = eq76(f_ref, tau, gap_min);
+  // the tangent of eq. 76 at gap_min, its slope by the quotient rule of F_ref tau / (e^{tau eps} - 1)
+  const double e = std::exp(tau * gap_min), k0 = f_ref * tau * tau * e / ((e - 1.0) * (e - 1.0));
   for (double eps : {gap_min * 0.999, 1e-4, 0.0, -1e-3, -0.5, -2.0}) {
     const fcm::ContactResult c = law.evaluate(eps, 1.0);
     EXPECT_TRUE(c.regularised);
     EXPECT_TRUE(std::isfinite(c.force) && std::isfinite(c.energy));
-    EXPECT_NEAR(c.force, held, 1e-13 * held);
+    const double expect = f0 + k0 * (gap_min - eps);
+    EXPECT_NEAR(c.force, expect, 1e-12 * expect) << "eps " << eps;
+    EXPECT_NEAR(c.stiffness, k0, 1e-12 * k0);
   }
-  // continuous force and energy across gap_min, and still F = -dU/dr inside
-  const double below = law.evaluate(gap_min * (1 - 1e-12), 1.0).energy;
-  const double above = law.evaluate(gap_min * (1 + 1e-12), 1.0).energy;
-  EXPECT_NEAR(below, above, 1e-9);
-  EXPECT_NEAR(fd_force(law, -0.2, 1.0, 1e-5), held, 1e-7 * held);
-  // energy keeps rising as the overlap deepens
+  // force, stiffness and energy continuous across gap_min, and still F = -dU/dr inside
+  for (auto field : {&fcm::ContactResult::force, &fcm::ContactResult::stiffness,
+                     &fcm::ContactResult::energy}) {
+    const double below = law.evaluate(gap_min * (1 - 1e-12), 1.0).*field;
+    const double above = law.evaluate(gap_min * (1 + 1e-12), 1.0).*field;
+    EXPECT_NEAR(below, above, 1e-8 * std::abs(above));
+  }
+  const double deep = law.evaluate(-0.2, 1.0).force;
+  EXPECT_NEAR(fd_force(law, -0.2, 1.0, 1e-5), deep, 1e-7 * deep);
+  // the push and the energy keep rising as the overlap deepens
+  EXPECT_GT(law.evaluate(-0.5, 1.0).force, law.evaluate(0.0, 1.0).force);
   EXPECT_GT(law.evaluate(-0.5, 1.0).energy, law.evaluate(0.0, 1.0).energy);
 }
 
@@ -129,6 +160,16 @@ TEST(DanceContact, ForceIsMinusEnergyGradientAndEnergyVanishesAtRange)
   EXPECT_NEAR(law.evaluate(0.001 * (1 - 1e-9), 1.0).energy, 0.0, 1e-15);
   EXPECT_EQ(law.evaluate(0.0011, 1.0).energy, 0.0);
   EXPECT_GT(law.evaluate(0.0, 1.0).energy, 0.0);
+}
+
+TEST(DanceContact, StiffnessIsMinusForceGradient)
+{
+  const fcm::DanceContact law(1.5, 2.01);
+  for (double eps : {-0.01, 0.0, 2e-3, 5e-3, 9e-3}) {
+    const double k = law.evaluate(eps, 1.0).stiffness;
+    EXPECT_NEAR(fd_stiffness(law, eps, 1e-7), k, 1e-6 * k) << "eps " << eps;
+  }
+  EXPECT_EQ(law.evaluate(0.02, 1.0).stiffness, 0.0);
 }
 
 TEST(DanceContact, DumbInputs)

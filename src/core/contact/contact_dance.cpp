@@ -23,7 +23,8 @@ ContactResult DanceContact::evaluate(double eps, double a_mean) const
   if (w <= 0.0) return out;
   const double denom = (R - 2.0) * (R + 2.0);
   const double q = w * (2.0 * R - w) / denom;
-  out.force = f_ref_ * q * q;    // eq. 70
+  out.force = f_ref_ * q * q;                                         // eq. 70
+  out.stiffness = 4.0 * f_ref_ * q * (R - w) / denom;    // -dF/deps, dq/deps = -2 (R - w) / denom
   const double w3 = w * w * w;
   out.energy =
       a_mean * f_ref_ / (denom * denom) * (4.0 / 3.0 * R * R * w3 - R * w3 * w + w3 * w * w / 5.0);

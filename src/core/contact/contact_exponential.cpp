@@ -22,6 +22,13 @@ double ExponentialContact::force_at(double eps) const
   return f_ref_ * tau_ / std::expm1(tau_ * eps);
 }
 
+// -dF/deps = F_ref tau^2 e^{x} / (e^{x} - 1)^2 = F_ref tau^2 / ((e^{x} - 1)(1 - e^{-x})), x = tau eps
+double ExponentialContact::stiffness_at(double eps) const
+{
+  const double x = tau_ * eps;
+  return f_ref_ * tau_ * tau_ / (std::expm1(x) * -std::expm1(-x));
+}
+
 // U = -a F_ref ln(1 - e^{-tau eps}); log1p(-x) keeps the far tail exact where e^{-tau eps} underflows.
 double ExponentialContact::energy_at(double eps, double a_mean) const
 {
@@ -34,10 +41,13 @@ ContactResult ExponentialContact::evaluate(double eps, double a_mean) const
   if (eps >= gap_min_) {
     out.force = force_at(eps);
     out.energy = energy_at(eps, a_mean);
+    out.stiffness = stiffness_at(eps);
   } else {
-    // Held force below gap_min: U continues with slope -F(gap_min) in r.
-    out.force = force_at(gap_min_);
-    out.energy = energy_at(gap_min_, a_mean) + out.force * a_mean * (gap_min_ - eps);
+    // the tangent below gap_min: U continues as a parabola in r (dr = a_mean deps)
+    const double depth = gap_min_ - eps, f0 = force_at(gap_min_);
+    out.stiffness = stiffness_at(gap_min_);
+    out.force = f0 + out.stiffness * depth;
+    out.energy = energy_at(gap_min_, a_mean) + a_mean * depth * (f0 + 0.5 * out.stiffness * depth);
     out.regularised = true;
   }
   return out;
@@ -52,7 +62,7 @@ std::string ExponentialContact::describe() const
 {
   std::ostringstream out;
   out << "exponential contact (eq. 76): F_ref = " << f_ref_ << ", tau = " << tau_
-      << ", force held below gap " << gap_min_;
+      << ", continued as its tangent below gap " << gap_min_;
   return out.str();
 }
 

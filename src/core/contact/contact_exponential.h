@@ -4,9 +4,15 @@
 
    with energy U(eps) = -a_mean F_ref ln(1 - exp(-tau eps)), so that F = -dU/dr with dr = a_mean deps.
 
-   The law is singular at contact and undefined in overlap. Below gap_min (default 1e-4) the force is held
-   at its value at gap_min and the energy continues linearly: finite for any eps, overlaps included, with
-   the force still continuous. Evaluations in that region are flagged as regularised. */
+   The law is singular at contact and undefined in overlap. Below gap_min (default 1e-4) it continues as
+   its tangent at gap_min, a spring of the law's stiffness there,
+
+     F = F(gap_min) + k (gap_min - eps),   k = -dF/deps(gap_min) = F_ref tau^2 e^{tau g} / (e^{tau g} - 1)^2,
+
+   so force and stiffness are continuous and finite for any eps, overlaps included, and the push grows
+   with the overlap: a held force could not stop spheres that the flow drives together at a fixed rate
+   (a sheared lattice closes its gaps at the box's rate whatever the pair forces, doc/stability.md).
+   Evaluations in that region are flagged as regularised. */
 
 #ifndef FCM_CONTACT_EXPONENTIAL_H
 #define FCM_CONTACT_EXPONENTIAL_H
@@ -30,6 +36,7 @@ class ExponentialContact : public ContactLaw {
 
  private:
   double force_at(double eps) const;
+  double stiffness_at(double eps) const;
   double energy_at(double eps, double a_mean) const;
 
   double f_ref_, tau_, gap_min_;

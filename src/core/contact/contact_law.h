@@ -6,7 +6,8 @@
    xi = 2h / (a_i + a_j) that the two-sphere resistance functions use.
 
    A law returns the magnitude of the repulsive force along the line of centres and the potential energy U
-   with F = -dU/dr, so that LAMMPS energy checks and minimisation see a conservative force. */
+   with F = -dU/dr, so that LAMMPS energy checks and minimisation see a conservative force, and its
+   stiffness -dF/deps, which sets how fast a lubricated gap relaxes (contact_relaxation.h). */
 
 #ifndef FCM_CONTACT_LAW_H
 #define FCM_CONTACT_LAW_H
@@ -19,6 +20,7 @@ namespace fcm {
 struct ContactResult {
   double force = 0.0;          // repulsive magnitude (> 0 pushes the spheres apart)
   double energy = 0.0;         // U(r), zero at and beyond range()
+  double stiffness = 0.0;      // -dF/deps (>= 0 for a repulsion that grows as the gap closes)
   bool regularised = false;    // the gap lay below the law's smallest resolved gap
 };
 
