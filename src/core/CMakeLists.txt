@@ -31,6 +31,7 @@ add_library(fcmcore STATIC
   suspension/solve_plan.cpp
   suspension/stresslet_solver.cpp
   suspension/suspension_solver.cpp
+  suspension/time_step_guard.cpp
 )
 list(TRANSFORM core_folders PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(fcmcore PUBLIC ${core_folders})

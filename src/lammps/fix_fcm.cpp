@@ -30,10 +30,10 @@
 #include "fcm_resistance_library.h"
 
 #include "adams_bashforth.h"
-#include "contact_relaxation.h"
 #include "imposed_flow.h"
 #include "neighbor_skin.h"
 #include "suspension_solver.h"
+#include "time_step_guard.h"
 #include "traceless_basis.h"
 
 #include <algorithm>
@@ -489,7 +489,6 @@ void FixFCM::solve(Mode mode)
   const double pair_start = platform::walltime();
   if (near_field) pairs = gather_pairs(box);
   timing.pair_seconds += platform::walltime() - pair_start;
-  guard_time_step(pairs);
 
   // the checks and the plan use the same gathered data on every rank: their errors are collective
   try {
@@ -510,7 +509,12 @@ void FixFCM::solve(Mode mode)
     if (comm->me == 0)
       for (const auto &w : solver->warnings()) error->warning(FLERR, "Fix fcm: {}", w);
   }
-  if (mode == DESCRIBE) return;
+  if (mode == DESCRIBE) {    // the restart file's stiffness number sets the next step's order
+    guard_order = guard_flag ? fcm::stable_adams_bashforth_order(vector[VECTOR_STIFFNESS], order,
+                                                                 GUARD_SAFETY)
+                             : order;
+    return;
+  }
 
   const double blocks_before = solver->times.blocks;
   const fcm::SuspensionSolution *solution = nullptr;
@@ -563,6 +567,7 @@ void FixFCM::solve(Mode mode)
   vector[8] = report.applies;
   vector[9] = solver->plan().lubrication ? static_cast<double>(pairs.size()) : 0.0;
   total_stress();
+  guard_time_step(pairs, flow, solution->velocity.data());
   timing.seconds += platform::walltime() - start;
 }
 
@@ -712,43 +717,37 @@ double FixFCM::compute_vector(int i)
 }
 
 /* ----------------------------------------------------------------------
-   The time-step guard: the fastest gap relaxation among the near pairs (fcm::gap_relaxation_rate), as
-   the stiffness number r dt (vector 17), and the highest Adams-Bashforth order whose stability interval
-   holds it with a safety factor of 1/2 (the rate is a two-sphere estimate). initial_integrate takes at
-   most that order; having used a lower one, the history beyond it is dropped, so the order climbs back
-   one step at a time as after a start (a velocity history across a contact is no polynomial to
-   extrapolate). A stiffness number beyond Euler's interval is warned about, once per run.
+   The time-step guard: the stiffest gap mode among the near pairs after this solve (fcm::stiffest_gap:
+   the contact's relaxation and the lubricated squeeze of closing gaps), as the stiffness number r dt
+   (vector 17), and the highest Adams-Bashforth order whose stability interval holds it with a safety
+   factor (the rate is a two-sphere estimate). initial_integrate takes at most that order; having used
+   a lower one, the history beyond it is dropped, so the order climbs back one step at a time as after
+   a start (a velocity history across a contact is no polynomial to extrapolate). A stiffness number
+   beyond Euler's interval is warned about, once per run.
 ------------------------------------------------------------------------- */
 
-void FixFCM::guard_time_step(const fcm::NearPairs &pairs)
+void FixFCM::guard_time_step(const fcm::NearPairs &pairs, const fcm::ImposedFlow &flow,
+                             const double *velocity)
 {
-  constexpr double SAFETY = 0.5;
   const fcm::ContactLaw *law = near_field ? near_field->contact_law() : nullptr;
-  double rate = 0.0;
-  size_t stiffest = 0;
-  if (law) {
-    const fcm::GapRelaxation fluid{options->mobility.viscosity, true, lubrication_gap_floor};
-    for (size_t p = 0; p < pairs.size(); p++) {
-      const double *d = &pairs.separation[3 * p];
-      const double a1 = gradius[pairs.first[p]], a2 = gradius[pairs.second[p]];
-      const double a_mean = 0.5 * (a1 + a2);
-      const double eps = (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - a1 - a2) / a_mean;
-      const double r = fcm::gap_relaxation_rate(*law, eps, a_mean, fluid);
-      if (r > rate) rate = r, stiffest = p;
-    }
-  }
-  const double number = rate * update->dt;
+  const fcm::GapRelaxation fluid{options->mobility.viscosity, solver->plan().lubrication,
+                                 lubrication_gap_floor};
+  const fcm::StiffestGap stiffest =
+      fcm::stiffest_gap(pairs, gx.data(), gradius.data(), velocity, flow, law, fluid);
+  const double number = stiffest.rate * update->dt;
   vector[VECTOR_STIFFNESS] = number;
-  guard_order = guard_flag ? fcm::stable_adams_bashforth_order(number, order, SAFETY) : order;
-  const double limit = SAFETY * fcm::kAdamsBashforthStability[guard_order - 1];
+  guard_order =
+      guard_flag ? fcm::stable_adams_bashforth_order(number, order, GUARD_SAFETY) : order;
+  const double limit = GUARD_SAFETY * fcm::kAdamsBashforthStability[guard_order - 1];
   if (number <= limit || warned_stiffness) return;
   warned_stiffness = true;
   if (comm->me != 0) return;
   error->warning(FLERR,
-                 "Fix fcm: step {}: the contact force of atoms {} and {} relaxes their gap at a rate "
-                 "{:.3g} per time unit, a stiffness number r dt = {:.3g} beyond what {} steps hold "
-                 "({:.3g}; doc/stability.md); use a timestep below {:.3g}{} or a larger gapmin",
-                 update->ntimestep, gtag[pairs.first[stiffest]], gtag[pairs.second[stiffest]], rate,
-                 number, guard_order == 1 ? "Euler" : "Adams-Bashforth", limit, limit / rate,
-                 guard_flag ? "" : ", fix fcm guard yes");
+                 "Fix fcm: step {}: the gap of atoms {} and {} is a mode decaying at the rate {:.3g} "
+                 "per time unit, a stiffness number r dt = {:.3g} beyond what {} steps hold ({:.3g}, "
+                 "doc/stability.md); use a timestep below {:.3g}{}",
+                 update->ntimestep, gtag[pairs.first[stiffest.pair]],
+                 gtag[pairs.second[stiffest.pair]], stiffest.rate, number,
+                 guard_order == 1 ? "Euler" : "Adams-Bashforth", limit, limit / stiffest.rate,
+                 guard_flag ? "" : " or fix fcm guard yes");
 }

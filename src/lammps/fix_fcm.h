@@ -57,12 +57,12 @@ class FixFCM : public Fix {
   // the global vector (NVECTOR values); restart files hold its first NVECTOR_RESTART, those of format 2
   enum {
     NVECTOR = 18,
-    NVECTOR_RESTART = 10,
+    NVECTOR_RESTART = 10,    // and the stiffness number (format 3)
     VECTOR_STRESSLET = 2,
     VECTOR_TOTAL = 10,
     VECTOR_STIFFNESS = 16,
     VECTOR_ORDER = 17,
-    RESTART_FORMAT = 2
+    RESTART_FORMAT = 3
   };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
   // traceless basis, the velocity history (newest first: v, or in a deforming box the disturbance
@@ -131,7 +131,8 @@ class FixFCM : public Fix {
   fcm::ImposedFlow imposed_flow() const;
   void total_stress();
   void check_skin();
-  void guard_time_step(const fcm::NearPairs &);
+  void guard_time_step(const fcm::NearPairs &, const fcm::ImposedFlow &, const double *velocity);
+  static constexpr double GUARD_SAFETY = 0.5;
   void log_setup() const;
   void log_timing() const;
   void push_history(bool overwrite_newest);

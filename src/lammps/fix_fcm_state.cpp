@@ -54,15 +54,17 @@ int FixFCM::unpack_exchange(int nlocal, double *buf)
 }
 
 // The first value is -RESTART_FORMAT; files of the first format began with nhistory >= 0 and held the
-// deforming box's history in x, y, z rather than in fractional coordinates.
+// deforming box's history in x, y, z rather than in fractional coordinates; those of the second end
+// before the stiffness number of the time-step guard.
 void FixFCM::write_restart(FILE *fp)
 {
-  double list[3 + NVECTOR_RESTART] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
+  double list[4 + NVECTOR_RESTART] = {-double(RESTART_FORMAT), double(nhistory), history_dt};
   std::copy(vector, vector + NVECTOR_RESTART, list + 3);
+  list[3 + NVECTOR_RESTART] = vector[VECTOR_STIFFNESS];
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3 + NVECTOR_RESTART, fp);
+    fwrite(list, sizeof(double), 4 + NVECTOR_RESTART, fp);
   }
 }
 
@@ -81,6 +83,7 @@ void FixFCM::restart(char *buf)
   nhistory = static_cast<int>(list[1]);
   history_dt = list[2];
   std::copy(list + 3, list + 3 + NVECTOR_RESTART, vector);
+  vector[VECTOR_STIFFNESS] = list[0] <= -3.0 ? list[3 + NVECTOR_RESTART] : 0.0;
   restored = true;
 }
 

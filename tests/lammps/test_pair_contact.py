@@ -237,13 +237,17 @@ class ManyBody(unittest.TestCase):
 
 class Overlap(unittest.TestCase):
     def test_exponential_regularised_in_overlap(self):
-        gap_min = 1e-3
+        # below gapmin eq. 76 continues as its tangent: F(g) + k (g - eps), k = -dF/deps at g, the slope
+        # of F_ref tau / (e^{tau eps} - 1) by the quotient rule
+        gap_min, eps = 1e-3, -0.1
         script = header() + two_spheres([5.0, 6.0, 6.0], [6.9, 6.0, 6.0], 1.0, 1.0)    # eps = -0.1
         script += f"pair_style fcm/lub 2.8 contact exp 0.7 100 gapmin {gap_min}\npair_coeff * *\n" + OUTPUT
         run = run_lmp(script)
         atoms = read_dump(run.path("forces.dump"))
-        self.assertAlmostEqual(atoms[0]["fx"], -eq76(0.7, 100.0, gap_min), delta=1e-10)
-        self.assertAlmostEqual(atoms[1]["fx"], eq76(0.7, 100.0, gap_min), delta=1e-10)
+        e = math.exp(100.0 * gap_min)
+        tangent = eq76(0.7, 100.0, gap_min) + 0.7 * 100.0**2 * e / (e - 1.0) ** 2 * (gap_min - eps)
+        self.assertAlmostEqual(atoms[0]["fx"], -tangent, delta=1e-10 * tangent)
+        self.assertAlmostEqual(atoms[1]["fx"], tangent, delta=1e-10 * tangent)
         thermo = run.thermo()[-1]
         self.assertEqual(thermo["c_cp[1]"], 1.0)    # one overlapping pair
         self.assertEqual(thermo["c_cp[2]"], 1.0)    # one regularised pair
