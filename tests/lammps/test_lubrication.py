@@ -144,7 +144,9 @@ class StiffCases(unittest.TestCase):
         # moves rigidly; with the imposed flow taken at the real centres it was driven deeper into overlap at
         # d eps/dt = E_dd (eps - floor) (eps -0.01 -> -0.0265 at t = 1 in extension, doc/stability.md,
         # failure 3). Applied at the held separation, the flow leaves the pair to its contact force, which
-        # pushes it apart slowly in extension and in compression alike.
+        # pushes it apart in extension and in compression alike: below gapmin the force grows with the
+        # overlap (eq. 76's tangent, about 1.9e5 at eps = -0.01), and against the floor's squeeze
+        # resistance it clears the overlap within t = 1.
         fref = 6.0 * math.pi / 100.0
         for rate in (1.0, -1.0):
             atoms = [(-1.0 + 0.005, 0, 0, 1.0), (1.0 - 0.005, 0, 0, 1.0)]
@@ -154,8 +156,7 @@ class StiffCases(unittest.TestCase):
             a, b = read_dump(run_lmp(script).path("out.dump"))
             eps = b["x"] - a["x"] - 2.0
             print(f"held pair, strain rate {rate:+g} along the axis: eps -0.01 -> {eps:.6f} at t = 1")
-            self.assertGreater(eps, -0.01)
-            self.assertLess(eps, -0.009)    # slowly: the contact force against the held lubrication
+            self.assertGreater(eps, 0.0)
 
     def test_unequal_spheres(self):
         # leading singular term of X^A for lambda = a2/a1: g1 = 2 lambda^2 / (1 + lambda)^3 (Jeffrey & Onishi)
