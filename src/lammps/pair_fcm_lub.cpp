@@ -207,6 +207,7 @@ void PairFCMLub::settings(int narg, char **arg)
   lubrication = 1;
   table_file = DEFAULT_TABLE;
   lub_gap_min = DEFAULT_LUB_GAP_MIN;
+  bool lubgap_given = false;
   lub_functions.reset();    // the table is read again at the next init
   int iarg = 1;
   while (iarg < narg) {
@@ -238,6 +239,7 @@ void PairFCMLub::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "lubgap") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style fcm/lub lubgap", error);
       lub_gap_min = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      lubgap_given = true;
       iarg += 2;
     } else if (strcmp(arg[iarg], "lubrication") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style fcm/lub lubrication", error);
@@ -246,6 +248,11 @@ void PairFCMLub::settings(int narg, char **arg)
     } else
       error->all(FLERR, "Unknown pair_style fcm/lub keyword {}", arg[iarg]);
   }
+  // With the exponential contact the lubrication is held where the contact's tangent takes over: below
+  // gapmin the push grows with the overlap, and the squeeze resistance it acts against stays that of
+  // gapmin, so that a sheared near-lattice's forced contacts clear at once and the PCG stays
+  // conditioned (doc/stability.md sections 1.5 and 5).
+  if (!lubgap_given && contact_kind == CONTACT_EXP) lub_gap_min = gap_min;
   build_contact_law();
 }
 
