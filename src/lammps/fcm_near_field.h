@@ -17,7 +17,7 @@
 namespace fcm {
 class ContactLaw;
 class FcmResistanceLibrary;
-}
+}    // namespace fcm
 
 namespace LAMMPS_NS {
 

@@ -79,9 +79,8 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
     lubrication_gap_floor(0.0), mu_user(0.0), order(AB4), guard_flag(1), guard_order(AB4),
     warned_stiffness(false), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
-    history_dt(0.0), restored(false),
-    setup_logged(false), virial(nullptr), warned_skin(false), deform_fix(nullptr),
-    advance_deferred(false)
+    history_dt(0.0), restored(false), setup_logged(false), virial(nullptr), warned_skin(false),
+    deform_fix(nullptr), advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -500,9 +499,9 @@ void FixFCM::solve(Mode mode)
     error->all(FLERR, "Fix fcm: {}", e.what());
   }
   if (lubrication_functions)
-    log_new_size_ratios(lmp, "Fix fcm", *lubrication_functions,
-                        fmt::format("for the near pairs' new size ratios at step {}",
-                                    update->ntimestep));
+    log_new_size_ratios(
+        lmp, "Fix fcm", *lubrication_functions,
+        fmt::format("for the near pairs' new size ratios at step {}", update->ntimestep));
   if (mode != STEP) {
     if (!setup_logged) log_setup();
     setup_logged = true;
@@ -510,9 +509,9 @@ void FixFCM::solve(Mode mode)
       for (const auto &w : solver->warnings()) error->warning(FLERR, "Fix fcm: {}", w);
   }
   if (mode == DESCRIBE) {    // the restart file's stiffness number sets the next step's order
-    guard_order = guard_flag ? fcm::stable_adams_bashforth_order(vector[VECTOR_STIFFNESS], order,
-                                                                 GUARD_SAFETY)
-                             : order;
+    guard_order = guard_flag
+        ? fcm::stable_adams_bashforth_order(vector[VECTOR_STIFFNESS], order, GUARD_SAFETY)
+        : order;
     return;
   }
 
@@ -736,18 +735,17 @@ void FixFCM::guard_time_step(const fcm::NearPairs &pairs, const fcm::ImposedFlow
       fcm::stiffest_gap(pairs, gx.data(), gradius.data(), velocity, flow, law, fluid);
   const double number = stiffest.rate * update->dt;
   vector[VECTOR_STIFFNESS] = number;
-  guard_order =
-      guard_flag ? fcm::stable_adams_bashforth_order(number, order, GUARD_SAFETY) : order;
+  guard_order = guard_flag ? fcm::stable_adams_bashforth_order(number, order, GUARD_SAFETY) : order;
   const double limit = GUARD_SAFETY * fcm::kAdamsBashforthStability[guard_order - 1];
   if (number <= limit || warned_stiffness) return;
   warned_stiffness = true;
   if (comm->me != 0) return;
-  error->warning(FLERR,
-                 "Fix fcm: step {}: the gap of atoms {} and {} is a mode decaying at the rate {:.3g} "
-                 "per time unit, a stiffness number r dt = {:.3g} beyond what {} steps hold ({:.3g}, "
-                 "doc/stability.md); use a timestep below {:.3g}{}",
-                 update->ntimestep, gtag[pairs.first[stiffest.pair]],
-                 gtag[pairs.second[stiffest.pair]], stiffest.rate, number,
-                 guard_order == 1 ? "Euler" : "Adams-Bashforth", limit, limit / stiffest.rate,
-                 guard_flag ? "" : " or fix fcm guard yes");
+  error->warning(
+      FLERR,
+      "Fix fcm: step {}: the gap of atoms {} and {} is a mode decaying at the rate {:.3g} "
+      "per time unit, a stiffness number r dt = {:.3g} beyond what {} steps hold ({:.3g}, "
+      "doc/stability.md); use a timestep below {:.3g}{}",
+      update->ntimestep, gtag[pairs.first[stiffest.pair]], gtag[pairs.second[stiffest.pair]],
+      stiffest.rate, number, guard_order == 1 ? "Euler" : "Adams-Bashforth", limit,
+      limit / stiffest.rate, guard_flag ? "" : " or fix fcm guard yes");
 }

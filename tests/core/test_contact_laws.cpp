@@ -115,8 +115,8 @@ TEST(ExponentialContact, TangentBelowGapMinAndInOverlap)
     EXPECT_NEAR(c.stiffness, k0, 1e-12 * k0);
   }
   // force, stiffness and energy continuous across gap_min, and still F = -dU/dr inside
-  for (auto field : {&fcm::ContactResult::force, &fcm::ContactResult::stiffness,
-                     &fcm::ContactResult::energy}) {
+  for (auto field :
+       {&fcm::ContactResult::force, &fcm::ContactResult::stiffness, &fcm::ContactResult::energy}) {
     const double below = law.evaluate(gap_min * (1 - 1e-12), 1.0).*field;
     const double above = law.evaluate(gap_min * (1 + 1e-12), 1.0).*field;
     EXPECT_NEAR(below, above, 1e-8 * std::abs(above));

@@ -23,7 +23,7 @@ ContactResult DanceContact::evaluate(double eps, double a_mean) const
   if (w <= 0.0) return out;
   const double denom = (R - 2.0) * (R + 2.0);
   const double q = w * (2.0 * R - w) / denom;
-  out.force = f_ref_ * q * q;                                         // eq. 70
+  out.force = f_ref_ * q * q;                            // eq. 70
   out.stiffness = 4.0 * f_ref_ * q * (R - w) / denom;    // -dF/deps, dq/deps = -2 (R - w) / denom
   const double w3 = w * w * w;
   out.energy =

@@ -25,9 +25,9 @@
 namespace fcm {
 
 struct GapRelaxation {
-  double viscosity = 1.0;     // mu, in the core's force units (force time / length^2)
-  bool lubricated = true;     // the pair carries lubrication corrections
-  double gap_floor = 0.0;     // the reduced gap below which lubrication is held
+  double viscosity = 1.0;    // mu, in the core's force units (force time / length^2)
+  bool lubricated = true;    // the pair carries lubrication corrections
+  double gap_floor = 0.0;    // the reduced gap below which lubrication is held
 };
 
 // The decay rate r (1 / time) of the gap mode of a pair at reduced gap eps and mean radius a_mean.
