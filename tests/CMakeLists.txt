@@ -15,6 +15,7 @@ add_executable(test_core
   core/test_resistance_exact.cpp
   core/test_solve_plan.cpp
   core/test_suspension_solver.cpp
+  core/test_threads.cpp
 )
 target_link_libraries(test_core PRIVATE fcmcore fcmunbounded GTest::gtest)
 target_compile_definitions(test_core PRIVATE FCM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

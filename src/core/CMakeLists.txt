@@ -28,7 +28,8 @@ add_library(fcmcore STATIC
 )
 list(TRANSFORM core_folders PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(fcmcore PUBLIC ${core_folders})
-target_link_libraries(fcmcore PUBLIC ${FFTW3_MPI_LIBRARY} PkgConfig::FFTW3 Eigen3::Eigen MPI::MPI_CXX)
+target_link_libraries(fcmcore PUBLIC ${FFTW3_MPI_LIBRARY} ${FFTW3_OMP_LIBRARY} PkgConfig::FFTW3
+                      Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
 target_compile_options(fcmcore PRIVATE -Wall -Wextra)
 # The core's users (plugin, tests, tools) must be compiled with the same instruction set: Eigen's
 # templates are instantiated on both sides, and mixed flags break the one-definition rule.

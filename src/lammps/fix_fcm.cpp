@@ -32,9 +32,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <omp.h>
 #include <stdexcept>
 
 using namespace LAMMPS_NS;
@@ -48,6 +50,17 @@ constexpr int PACK_BEFORE = PACK_LAST + fcm::UNKNOWNS_PER_SPHERE;
 constexpr int NPACK = PACK_BEFORE + fcm::UNKNOWNS_PER_SPHERE;
 // a near pair: two tags (ubuf) and the separation
 enum { PAIR_FIRST = 0, PAIR_SECOND = 1, PAIR_SEPARATION = 2, NPAIR_PACK = 5 };
+
+// Threads per rank (DESIGN.md): LAMMPS's package omp where given (its fix package_omp sets
+// comm->nthreads; it must come before fix fcm), else OMP_NUM_THREADS; with neither, one. The OpenMP
+// runtime's own default, a thread per core on every rank, would oversubscribe the cores under mpirun
+// (LAMMPS's OPENMP package defaults to one thread for the same reason).
+int thread_count(LAMMPS *lmp)
+{
+  if (lmp->modify->get_fix_by_id("package_omp")) return lmp->comm->nthreads;
+  if (std::getenv("OMP_NUM_THREADS")) return omp_get_max_threads();
+  return 1;
+}
 
 // every rank's doubles, concatenated in rank order on every rank; offset: where this rank's begin
 std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, int &offset)
@@ -181,6 +194,7 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
 
   // LAMMPS's viscosity is in pressure x time; the core works in force units: mu / nktv2p
   options->mobility.viscosity = mu_user / force->nktv2p;
+  options->mobility.threads = thread_count(lmp);
   try {
     if (flow_flag) fcm::ImposedFlow::constant_gradient(flow).validate();
     solver = std::make_unique<fcm::SuspensionSolver>(world, *options);
@@ -581,15 +595,16 @@ void FixFCM::log_setup() const
       : std::string(o.envelope_split ? "not split (grid too coarse for a split)"
                                      : "not split (split no)");
   std::string text = fmt::format(
-      "FCM mobility solve: {} particles, grid {}x{}x{} on {} rank(s) (z-slabs), a/dx "
-      "{:.3g} to {:.3g}\n"
+      "FCM mobility solve: {} particles, grid {}x{}x{} on {} rank(s) (z-slabs) x {} thread(s), "
+      "a/dx {:.3g} to {:.3g}\n"
       "  envelopes truncated at {} sigma (up to {} grid points each), {}, viscosity {}, "
       "PCG tolerance {} "
       "(at most {} iterations), integrator {}, imposed flow: {}\n  solving:",
-      gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs, solver->smallest_resolution(),
-      solver->largest_resolution(), o.truncation, solver->mobility().spreader().stencil_points(),
-      split_text, mu_user, options->pcg.tolerance, options->pcg.max_iterations,
-      order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"), flow_text);
+      gradius.size(), o.grid[0], o.grid[1], o.grid[2], comm->nprocs, o.threads,
+      solver->smallest_resolution(), solver->largest_resolution(), o.truncation,
+      solver->mobility().spreader().stencil_points(), split_text, mu_user, options->pcg.tolerance,
+      options->pcg.max_iterations, order == EULER ? "euler" : (order == AB2 ? "ab2" : "ab4"),
+      flow_text);
   if (plan.forces) text += " force monopoles,";
   if (plan.torques) text += " torque dipoles,";
   if (plan.lubrication)

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <omp.h>
 #include <stdexcept>
 #include <utility>
 
@@ -180,11 +181,13 @@ namespace {
 
 }    // namespace
 
-EnvelopeSpreader::EnvelopeSpreader(double truncation) : truncation_(truncation)
+EnvelopeSpreader::EnvelopeSpreader(double truncation, int threads) :
+    truncation_(truncation), threads_(threads)
 {
   if (!(truncation > 0.0) || !(truncation <= MAX_TRUNCATION))
     throw std::invalid_argument(
         "envelope truncation must be a positive number of sigma, at most 20");
+  if (threads < 1) throw std::invalid_argument("the spreader needs at least one thread");
 }
 
 void EnvelopeSpreader::set_particles(const PeriodicBox &box, const GridSlab &slab, int n,
@@ -248,6 +251,56 @@ void EnvelopeSpreader::set_particles(const PeriodicBox &box, const GridSlab &sla
     return a.first < b.first;
   });
   for (size_t i = 0; i < keyed.size(); i++) stencils_[i] = keyed[i].second;
+  split_planes(slab);
+}
+
+/* ----------------------------------------------------------------------
+   The slab's planes in one contiguous block per thread, cut where the running sum of the stencil work
+   per plane (rows x row length, ~ s_M^2 + s_D^2 per plane a stencil meets) crosses t / threads of the
+   total, so that clustered particles (a sediment, a layer) still share the work evenly.
+------------------------------------------------------------------------- */
+
+void EnvelopeSpreader::split_planes(const GridSlab &slab)
+{
+  const int planes = slab.z_count, parts = threads_;
+  std::vector<double> work(planes, 0.0);
+  auto for_each_plane = [&](const Stencil &s, auto &&fn) {    // fn(local plane) per plane met
+    int k_first, k_count;
+    index_range(s.p[2], box_.lo[2], dz_, truncation_ * s.width_m, k_first, k_count);
+    for (int k = k_first; k < k_first + k_count; k++) {
+      const int kl = wrap(k, slab.nz) - slab.z_begin;
+      if (kl >= 0 && kl < planes) fn(kl);
+    }
+  };
+  for (const Stencil &s : stencils_)
+    for_each_plane(s, [&](int kl) {
+      work[kl] += s.width_m * s.width_m + s.width_d * s.width_d;
+    });
+  double total = 0.0;
+  for (double w : work) total += w;
+  blocks_.assign(parts, PlaneBlock());
+  std::vector<int> owner(planes);
+  double running = 0.0;
+  int t = 0;
+  for (int kl = 0; kl < planes; kl++) {
+    // plane kl opens block t + 1 once the work before it reaches (t + 1) / parts of the total (equal
+    // plane counts when there is no work)
+    while (t + 1 < parts &&
+           (total > 0.0 ? running >= total * (t + 1) / parts : kl >= planes * (t + 1) / parts)) {
+      t++;
+      blocks_[t].first = kl;
+    }
+    owner[kl] = t;
+    blocks_[t].count++;
+    running += work[kl];
+  }
+  for (int b = 1; b < parts; b++)
+    if (blocks_[b].count == 0) blocks_[b].first = blocks_[b - 1].first + blocks_[b - 1].count;
+  for (int i = 0; i < static_cast<int>(stencils_.size()); i++)
+    for_each_plane(stencils_[i], [&](int kl) {
+      std::vector<int> &list = blocks_[owner[kl]].stencils;
+      if (list.empty() || list.back() != i) list.push_back(i);
+    });
 }
 
 /* ----------------------------------------------------------------------
@@ -264,49 +317,62 @@ void EnvelopeSpreader::set_particles(const PeriodicBox &box, const GridSlab &sla
 void EnvelopeSpreader::spread(const Moments &m, GridSlab &grid) const
 {
   const bool dipole = m.torque != nullptr || m.stresslet != nullptr;
-  Scratch scratch(max_row_, dx_);
   const int nq = 3 * max_row_;
-  double *f3 = scratch.rows[0].data(), *a0 = scratch.rows[1].data(), *a1 = scratch.rows[2].data(),
-         *a2 = scratch.rows[3].data();
-  const double *tdx = scratch.tdx.data();
-  for (const Stencil &s : stencils_) {
-    const int n = s.particle;
-    if (m.force) {
-      const double *f = m.force + 3 * n;
-      for (int q = 0; q < nq; q++) f3[q] = f[q % 3];
-      traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_m, truncation_ * s.width_m, scratch,
-               [&](const Row &row) {
-                 const double w = row.w;
-                 row.for_each_piece([&](double *__restrict g, int begin, int end) {
-                   const double *__restrict x = row.x3, *__restrict fc = f3;
-                   for (int q = begin; q < end; q++) g[q] += w * x[q] * fc[q];
+  const int parts = static_cast<int>(blocks_.size());
+#pragma omp parallel num_threads(threads_)
+  {
+    Scratch scratch(max_row_, dx_);
+    double *f3 = scratch.rows[0].data(), *a0 = scratch.rows[1].data(), *a1 = scratch.rows[2].data(),
+           *a2 = scratch.rows[3].data();
+    const double *tdx = scratch.tdx.data();
+    // a block per thread (round robin should the runtime grant fewer threads than asked)
+    for (int b = omp_get_thread_num(); b < parts; b += omp_get_num_threads()) {
+      const PlaneBlock &block = blocks_[b];
+      GridSlab planes = grid;    // the block's planes, as a slab of their own
+      planes.z_begin += block.first;
+      planes.z_count = block.count;
+      planes.data += size_t(block.first) * grid.ny * grid.nx_padded * 3;
+      for (const int index : block.stencils) {
+        const Stencil &s = stencils_[index];
+        const int n = s.particle;
+        if (m.force) {
+          const double *f = m.force + 3 * n;
+          for (int q = 0; q < nq; q++) f3[q] = f[q % 3];
+          traverse(box_, dx_, dy_, dz_, planes, s.p, s.width_m, truncation_ * s.width_m, scratch,
+                   [&](const Row &row) {
+                     const double w = row.w;
+                     row.for_each_piece([&](double *__restrict g, int begin, int end) {
+                       const double *__restrict x = row.x3, *__restrict fc = f3;
+                       for (int q = begin; q < end; q++) g[q] += w * x[q] * fc[q];
+                     });
+                   });
+        }
+        if (!dipole) continue;
+        double a[9] = {0.0};
+        if (m.stresslet) basis_to_tensor(m.stresslet + 5 * n, a);
+        if (m.torque) {
+          const double *t = m.torque + 3 * n;    // (1/2) eps_cdm T_m
+          a[1] += 0.5 * t[2], a[3] -= 0.5 * t[2];
+          a[2] -= 0.5 * t[1], a[6] += 0.5 * t[1];
+          a[5] += 0.5 * t[0], a[7] -= 0.5 * t[0];
+        }
+        const double scale = -1.0 / (s.width_d * s.width_d);
+        for (int q = 0; q < nq; q++) {
+          const int c = q % 3;
+          a0[q] = scale * a[3 * c], a1[q] = scale * a[3 * c + 1], a2[q] = scale * a[3 * c + 2];
+        }
+        traverse(box_, dx_, dy_, dz_, planes, s.p, s.width_d, truncation_ * s.width_d, scratch,
+                 [&](const Row &row) {
+                   const double w = row.w, wx = row.w * row.rx0, wy = row.w * row.ry,
+                                wz = row.w * row.rz;
+                   row.for_each_piece([&](double *__restrict g, int begin, int end) {
+                     const double *__restrict x = row.x3, *__restrict t = tdx;
+                     for (int q = begin; q < end; q++)
+                       g[q] += x[q] * ((wx + w * t[q]) * a0[q] + wy * a1[q] + wz * a2[q]);
+                   });
                  });
-               });
+      }
     }
-    if (!dipole) continue;
-    double a[9] = {0.0};
-    if (m.stresslet) basis_to_tensor(m.stresslet + 5 * n, a);
-    if (m.torque) {
-      const double *t = m.torque + 3 * n;    // (1/2) eps_cdm T_m
-      a[1] += 0.5 * t[2], a[3] -= 0.5 * t[2];
-      a[2] -= 0.5 * t[1], a[6] += 0.5 * t[1];
-      a[5] += 0.5 * t[0], a[7] -= 0.5 * t[0];
-    }
-    const double scale = -1.0 / (s.width_d * s.width_d);
-    for (int q = 0; q < nq; q++) {
-      const int c = q % 3;
-      a0[q] = scale * a[3 * c], a1[q] = scale * a[3 * c + 1], a2[q] = scale * a[3 * c + 2];
-    }
-    traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_d, truncation_ * s.width_d, scratch,
-             [&](const Row &row) {
-               const double w = row.w, wx = row.w * row.rx0, wy = row.w * row.ry,
-                            wz = row.w * row.rz;
-               row.for_each_piece([&](double *__restrict g, int begin, int end) {
-                 const double *__restrict x = row.x3, *__restrict t = tdx;
-                 for (int q = begin; q < end; q++)
-                   g[q] += x[q] * ((wx + w * t[q]) * a0[q] + wy * a1[q] + wz * a2[q]);
-               });
-             });
   }
 }
 
@@ -317,91 +383,100 @@ void EnvelopeSpreader::spread(const Moments &m, GridSlab &grid) const
      monopole: V_q += x_t w u_q,
      dipole:   M0_q += x_t w (rx0 + t dx) u_q,  M1_q += x_t w r_y u_q,  M2_q += x_t w r_z u_q,
    summed over t once per particle. On an orthogonal grid every row of a stencil has the same x_t and
-   rx0, which are then applied once, in that sum, instead of in every row.
+   rx0, which are then applied once, in that sum, instead of in every row. The particles are split over
+   the threads; each writes only its own particles' averages.
 ------------------------------------------------------------------------- */
 
 void EnvelopeSpreader::integrate(const GridSlab &grid, const Averages &out) const
 {
   const bool dipole = out.angular_velocity != nullptr || out.strain_rate != nullptr;
   const bool shared_x = box_.orthogonal();
-  Scratch scratch(max_row_, dx_);
   const int nq = 3 * max_row_;
-  double *v3 = scratch.rows[0].data(), *m0 = scratch.rows[1].data(), *m1 = scratch.rows[2].data(),
-         *m2 = scratch.rows[3].data();
-  const double *tdx = scratch.tdx.data();
-  for (const Stencil &s : stencils_) {
-    const int n = s.particle;
-    if (out.velocity) {
-      std::fill(v3, v3 + nq, 0.0);
-      const double *x_left = nullptr;    // shared_x: the x factors left out of the rows
-      traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_m, truncation_ * s.width_m, scratch,
+  const int count = static_cast<int>(stencils_.size());
+#pragma omp parallel num_threads(threads_)
+  {
+    Scratch scratch(max_row_, dx_);
+    double *v3 = scratch.rows[0].data(), *m0 = scratch.rows[1].data(), *m1 = scratch.rows[2].data(),
+           *m2 = scratch.rows[3].data();
+    const double *tdx = scratch.tdx.data();
+    // dynamic: the stencils cut at the slab's edges cost less; chunks of neighbours in Z order keep
+    // their rows in cache
+#pragma omp for schedule(dynamic, 16)
+    for (int index = 0; index < count; index++) {
+      const Stencil &s = stencils_[index];
+      const int n = s.particle;
+      if (out.velocity) {
+        std::fill(v3, v3 + nq, 0.0);
+        const double *x_left = nullptr;    // shared_x: the x factors left out of the rows
+        traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_m, truncation_ * s.width_m, scratch,
+                 [&](const Row &row) {
+                   const double w = row.w;
+                   if (shared_x) {
+                     x_left = row.x3;
+                     row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                       double *__restrict acc = v3;
+                       for (int q = begin; q < end; q++) acc[q] += w * g[q];
+                     });
+                   } else
+                     row.for_each_piece([&](const double *__restrict g, int begin, int end) {
+                       const double *__restrict x = row.x3;
+                       double *__restrict acc = v3;
+                       for (int q = begin; q < end; q++) acc[q] += w * x[q] * g[q];
+                     });
+                 });
+        double v[3] = {0.0, 0.0, 0.0};
+        for (int q = 0; q < nq; q++) v[q % 3] += (x_left ? x_left[q] : 1.0) * v3[q];
+        for (int c = 0; c < 3; c++) out.velocity[3 * n + c] += w_cell_ * v[c];
+      }
+      if (!dipole) continue;
+      std::fill(m0, m0 + nq, 0.0), std::fill(m1, m1 + nq, 0.0), std::fill(m2, m2 + nq, 0.0);
+      const double *x_left = nullptr;    // shared_x: the x factors and rx0 left out of the rows
+      double rx_left = 0.0;
+      traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_d, truncation_ * s.width_d, scratch,
                [&](const Row &row) {
-                 const double w = row.w;
+                 const double w = row.w, wy = row.w * row.ry, wz = row.w * row.rz;
+                 double *__restrict b0 = m0, *__restrict b1 = m1, *__restrict b2 = m2;
                  if (shared_x) {
-                   x_left = row.x3;
+                   x_left = row.x3, rx_left = row.rx0;
                    row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                     double *__restrict acc = v3;
-                     for (int q = begin; q < end; q++) acc[q] += w * g[q];
+                     for (int q = begin; q < end; q++) {
+                       b0[q] += w * g[q];
+                       b1[q] += wy * g[q];
+                       b2[q] += wz * g[q];
+                     }
                    });
-                 } else
+                 } else {
+                   const double wx = row.w * row.rx0;
                    row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                     const double *__restrict x = row.x3;
-                     double *__restrict acc = v3;
-                     for (int q = begin; q < end; q++) acc[q] += w * x[q] * g[q];
+                     const double *__restrict x = row.x3, *__restrict t = tdx;
+                     for (int q = begin; q < end; q++) {
+                       const double h = x[q] * g[q];
+                       b0[q] += (wx + w * t[q]) * h;
+                       b1[q] += wy * h;
+                       b2[q] += wz * h;
+                     }
                    });
+                 }
                });
-      double v[3] = {0.0, 0.0, 0.0};
-      for (int q = 0; q < nq; q++) v[q % 3] += (x_left ? x_left[q] : 1.0) * v3[q];
-      for (int c = 0; c < 3; c++) out.velocity[3 * n + c] += w_cell_ * v[c];
-    }
-    if (!dipole) continue;
-    std::fill(m0, m0 + nq, 0.0), std::fill(m1, m1 + nq, 0.0), std::fill(m2, m2 + nq, 0.0);
-    const double *x_left = nullptr;    // shared_x: the x factors and rx0 left out of the rows
-    double rx_left = 0.0;
-    traverse(box_, dx_, dy_, dz_, grid, s.p, s.width_d, truncation_ * s.width_d, scratch,
-             [&](const Row &row) {
-               const double w = row.w, wy = row.w * row.ry, wz = row.w * row.rz;
-               double *__restrict b0 = m0, *__restrict b1 = m1, *__restrict b2 = m2;
-               if (shared_x) {
-                 x_left = row.x3, rx_left = row.rx0;
-                 row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                   for (int q = begin; q < end; q++) {
-                     b0[q] += w * g[q];
-                     b1[q] += wy * g[q];
-                     b2[q] += wz * g[q];
-                   }
-                 });
-               } else {
-                 const double wx = row.w * row.rx0;
-                 row.for_each_piece([&](const double *__restrict g, int begin, int end) {
-                   const double *__restrict x = row.x3, *__restrict t = tdx;
-                   for (int q = begin; q < end; q++) {
-                     const double h = x[q] * g[q];
-                     b0[q] += (wx + w * t[q]) * h;
-                     b1[q] += wy * h;
-                     b2[q] += wz * h;
-                   }
-                 });
-               }
-             });
-    double mom[9] = {0.0};    // M_cd = sum u_c r_d Delta_D w
-    for (int q = 0; q < nq; q++) {
-      const int c = q % 3;
-      const double x = x_left ? x_left[q] : 1.0, xr = x_left ? x * (rx_left + tdx[q]) : 1.0;
-      mom[3 * c] += xr * m0[q], mom[3 * c + 1] += x * m1[q], mom[3 * c + 2] += x * m2[q];
-    }
-    const double scale = w_cell_ / (2.0 * s.width_d * s.width_d);
-    if (out.angular_velocity) {    // (r x u) from M_cd = sum u_c r_d
-      out.angular_velocity[3 * n + 0] += scale * (mom[7] - mom[5]);
-      out.angular_velocity[3 * n + 1] += scale * (mom[2] - mom[6]);
-      out.angular_velocity[3 * n + 2] += scale * (mom[3] - mom[1]);
-    }
-    if (out.strain_rate) {
-      double e[9], c5[5];
-      for (int c = 0; c < 3; c++)
-        for (int d = 0; d < 3; d++) e[3 * c + d] = scale * (mom[3 * c + d] + mom[3 * d + c]);
-      tensor_to_basis(e, c5);
-      for (int q = 0; q < 5; q++) out.strain_rate[5 * n + q] += c5[q];
+      double mom[9] = {0.0};    // M_cd = sum u_c r_d Delta_D w
+      for (int q = 0; q < nq; q++) {
+        const int c = q % 3;
+        const double x = x_left ? x_left[q] : 1.0, xr = x_left ? x * (rx_left + tdx[q]) : 1.0;
+        mom[3 * c] += xr * m0[q], mom[3 * c + 1] += x * m1[q], mom[3 * c + 2] += x * m2[q];
+      }
+      const double scale = w_cell_ / (2.0 * s.width_d * s.width_d);
+      if (out.angular_velocity) {    // (r x u) from M_cd = sum u_c r_d
+        out.angular_velocity[3 * n + 0] += scale * (mom[7] - mom[5]);
+        out.angular_velocity[3 * n + 1] += scale * (mom[2] - mom[6]);
+        out.angular_velocity[3 * n + 2] += scale * (mom[3] - mom[1]);
+      }
+      if (out.strain_rate) {
+        double e[9], c5[5];
+        for (int c = 0; c < 3; c++)
+          for (int d = 0; d < 3; d++) e[3 * c + d] = scale * (mom[3 * c + d] + mom[3 * d + c]);
+        tensor_to_basis(e, c5);
+        for (int q = 0; q < 5; q++) out.strain_rate[5 * n + q] += c5[q];
+      }
     }
   }
 }

@@ -19,7 +19,16 @@
      V = sum_grid u Delta_M w,   Omega = sum (r x u) Delta_D w / (2 s_D^2),
      E = sum (u r^T + r u^T) Delta_D w / (2 s_D^2),     w = V_cell / N_grid,
    so that <spread(F, T, S), u>_w = F.V + T.Omega - S:E exactly (tested): spreading is the adjoint of
-   integration, and the mobility matrices obey eq. 28. */
+   integration, and the mobility matrices obey eq. 28.
+
+   Threads (OpenMP): spreading splits the slab's planes into one contiguous block per thread, with about
+   the same stencil work in each, and every thread spreads the particles whose stencil meets its block
+   onto its block only, in the shared Z order (the particles' stencils are cut at the blocks' edges, as
+   they are at the ranks' slabs). No grid value is written by two threads, and each receives the same
+   terms in the same order whatever the thread count: the spread grid is the same to the bit, with no
+   atomics and no per-thread grids to add up. Integration only reads the grid and splits the particles
+   over the threads, each particle's sums made by one thread in the serial order, so it too is
+   independent of the thread count. */
 
 #ifndef FCM_ENVELOPE_SPREADER_H
 #define FCM_ENVELOPE_SPREADER_H
@@ -47,9 +56,9 @@ struct Averages {
 
 class EnvelopeSpreader {
  public:
-  // truncation: stencil half-width in units of each envelope's sigma. Throws std::invalid_argument
-  // unless > 0.
-  explicit EnvelopeSpreader(double truncation);
+  // truncation: stencil half-width in units of each envelope's sigma; threads: OpenMP threads for
+  // spread and integrate. Throws std::invalid_argument unless truncation > 0 and threads >= 1.
+  explicit EnvelopeSpreader(double truncation, int threads = 1);
 
   // Fix the particles for the following spread/integrate calls: n particles, positions (3n), radii (n),
   // and the envelope filter's variance sigma_f^2 (envelope_split.h; 0 spreads the envelopes themselves).
@@ -58,11 +67,14 @@ class EnvelopeSpreader {
   void set_particles(const PeriodicBox &box, const GridSlab &slab, int n, const double *x,
                      const double *radius, double filter_variance = 0.0);
 
-  // grid += sum over particles of the envelopes weighted by the moments (grid is not zeroed here)
+  // grid += sum over particles of the envelopes weighted by the moments (grid is not zeroed here);
+  // grid is the slab given to set_particles
   void spread(const Moments &m, GridSlab &grid) const;
 
   // out (+)= this slab's share of the envelope integrals; out must be zeroed by the caller.
   void integrate(const GridSlab &grid, const Averages &out) const;
+
+  int threads() const { return threads_; }
 
   // grid points the (monopole) stencil touches at most, for cost estimates and the set-up log
   int stencil_points() const { return max_points_; }
@@ -74,13 +86,23 @@ class EnvelopeSpreader {
     double width_m, width_d;    // spreading widths s_M, s_D (eq. 6, 7 less the filter)
   };
 
+  // one thread's block of the slab for spreading: planes [first, first + count) counted from the
+  // slab's first, and the stencils (indices into stencils_, in Z order) that meet them
+  struct PlaneBlock {
+    int first = 0, count = 0;
+    std::vector<int> stencils;
+  };
+  void split_planes(const GridSlab &slab);
+
   double truncation_;
+  int threads_;
   PeriodicBox box_;
   double dx_ = 0, dy_ = 0, dz_ = 0;
   double w_cell_ = 0;
   int max_points_ = 0;
   int max_row_ = 1;    // longest stencil row, for scratch sizes
   std::vector<Stencil> stencils_;
+  std::vector<PlaneBlock> blocks_;    // one per thread
 };
 
 }    // namespace fcm

@@ -18,6 +18,7 @@ void FcmOptions::validate() const
         "the envelope truncation must be between 2 and 20 sigma (5 gives errors of about 1e-5, 8 "
         "reaches double precision; wider stencils only cost time, and past about 38 sigma they "
         "underflow to zero)");
+  if (threads < 1) throw std::invalid_argument("the thread count must be at least 1");
 }
 
 }    // namespace fcm

@@ -17,6 +17,11 @@ struct FcmOptions {
   bool envelope_split =
       true;    // spread narrower Gaussians, filter in Fourier space (envelope_split.h)
   PlanEffort fft_effort = PlanEffort::Measure;
+  // OpenMP threads per rank for spreading, integration, the projection and FFTW's plans. The results do
+  // not depend on it beyond the FFT's round-off (spreading owns disjoint planes per thread,
+  // integration disjoint particles). The core takes the number it is given; the adapters decide it
+  // (fix fcm: OMP_NUM_THREADS, or package omp).
+  int threads = 1;
 
   // Throws std::invalid_argument naming the offending option.
   void validate() const;

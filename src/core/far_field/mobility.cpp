@@ -18,8 +18,9 @@ namespace {
 
 FcmMobility::FcmMobility(MPI_Comm comm, const FcmOptions &options) :
     comm_(comm), options_(validated(options)),
-    stokes_(comm, options.grid[0], options.grid[1], options.grid[2], options.fft_effort),
-    spreader_(options.truncation)
+    stokes_(comm, options.grid[0], options.grid[1], options.grid[2], options.fft_effort,
+            options.threads),
+    spreader_(options.truncation, options.threads)
 {
   MPI_Comm_size(comm, &nranks_);
 }

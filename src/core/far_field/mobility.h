@@ -3,7 +3,9 @@
 
    Particle data are replicated: every rank holds all n particles (in the same order), spreads them onto
    its own z-planes and integrates over its own planes; one MPI_Allreduce sums the partial integrals, so
-   every rank ends with the same (V, Omega, E). Nothing else crosses ranks but the FFT's transpose. */
+   every rank ends with the same (V, Omega, E). Nothing else crosses ranks but the FFT's transpose.
+   Inside a rank, options.threads OpenMP threads share every phase but the reduction (spectral_stokes.h,
+   envelope_spreader.h); only the FFT's round-off depends on their number. */
 
 #ifndef FCM_MOBILITY_H
 #define FCM_MOBILITY_H

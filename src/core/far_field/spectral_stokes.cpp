@@ -5,16 +5,26 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <omp.h>
 #include <stdexcept>
+#include <vector>
 
 namespace fcm {
 
 namespace {
+  // FFTW's threads before its MPI interface (FFTW manual, "Combining MPI and Threads"), so that the
+  // MPI planners run threaded plans on each rank's slab
+  void init_fftw()
+  {
+    fftw_init_threads();
+    fftw_mpi_init();
+  }
+
   void ensure_fftw_mpi()
   {
     static bool initialised = false;
     if (!initialised) {
-      fftw_mpi_init();
+      init_fftw();
       initialised = true;
     }
   }
@@ -39,11 +49,14 @@ namespace {
   }
 }    // namespace
 
-SpectralStokes::SpectralStokes(MPI_Comm comm, int nx, int ny, int nz, PlanEffort effort) :
-    comm_(comm)
+SpectralStokes::SpectralStokes(MPI_Comm comm, int nx, int ny, int nz, PlanEffort effort,
+                               int threads) :
+    comm_(comm),
+    threads_(threads)
 {
   if (nx < 4 || ny < 4 || nz < 4)
     throw std::invalid_argument("the grid needs at least 4 points per side");
+  if (threads < 1) throw std::invalid_argument("the thread count must be at least 1");
   ensure_fftw_mpi();
   const ptrdiff_t ncomplex[3] = {nz, ny, nx / 2 + 1};
   const ptrdiff_t nreal[3] = {nz, ny, nx};
@@ -62,22 +75,27 @@ SpectralStokes::SpectralStokes(MPI_Comm comm, int nx, int ny, int nz, PlanEffort
   slab_.data = data_;
   const unsigned flags = planner_flag(effort);
   auto *spectrum = reinterpret_cast<fftw_complex *>(data_);
+  // the planner's thread count is global in FFTW: set ours for these plans, give back the one found
   auto plan = [&]() {
+    const int others = fftw_planner_nthreads();
+    fftw_plan_with_nthreads(threads_);
     forward_ =
         fftw_mpi_plan_many_dft_r2c(3, nreal, 3, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK,
                                    data_, spectrum, comm, flags | FFTW_MPI_TRANSPOSED_OUT);
     backward_ =
         fftw_mpi_plan_many_dft_c2r(3, nreal, 3, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK,
                                    spectrum, data_, comm, flags | FFTW_MPI_TRANSPOSED_IN);
+    fftw_plan_with_nthreads(others);
   };
   plan();
   if (!forward_ || !backward_) {
     // fftw_cleanup() elsewhere in the process (LAMMPS's FFT3d calls it when PPPM rebuilds its FFTs)
-    // unregisters FFTW's MPI planners: register them again and plan once more
+    // unregisters FFTW's MPI and threaded planners: register them again and plan once more
     if (forward_) fftw_destroy_plan(forward_);
     if (backward_) fftw_destroy_plan(backward_);
     fftw_mpi_cleanup();
-    fftw_mpi_init();
+    fftw_cleanup_threads();
+    init_fftw();
     plan();
   }
   if (!forward_ || !backward_)
@@ -94,7 +112,13 @@ SpectralStokes::~SpectralStokes()
 
 void SpectralStokes::zero()
 {
-  std::memset(data_, 0, local_doubles_ * sizeof(double));
+  // in one block per thread: a 192^3 slab is 170 MB, whose clearing is bound by memory bandwidth
+#pragma omp parallel num_threads(threads_)
+  {
+    const size_t parts = omp_get_num_threads(), t = omp_get_thread_num();
+    const size_t begin = local_doubles_ * t / parts, end = local_doubles_ * (t + 1) / parts;
+    std::memset(data_ + begin, 0, (end - begin) * sizeof(double));
+  }
 }
 
 void SpectralStokes::forward()
@@ -121,10 +145,17 @@ void SpectralStokes::project(const PeriodicBox &box, double mu, double filter_va
   const auto ex = box.wave_vector(1, 0, 0), ey = box.wave_vector(0, 1, 0),
              ez = box.wave_vector(0, 0, 1);
   const double ex2 = ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2];
-  filter_.assign(nxc, 1.0);
   auto *u = reinterpret_cast<fftw_complex *>(data_);
-  for (ptrdiff_t jl = 0; jl < y_count_; jl++)    // transposed layout [y][z][x/2+1][3]
-    for (int k = 0; k < nz; k++) {
+  const ptrdiff_t rows = y_count_ * nz;
+  // every x row on its own: the rows are split over the threads with nothing shared but the read-only
+  // box, so the result is the same for any thread count
+#pragma omp parallel num_threads(threads_)
+  {
+    std::vector<double> filter(nxc, 1.0);    // one x row of the envelope filter
+#pragma omp for schedule(static)
+    for (ptrdiff_t jk = 0; jk < rows; jk++) {    // transposed layout [y][z][x/2+1][3]
+      const ptrdiff_t jl = jk / nz;
+      const int k = static_cast<int>(jk % nz);
       bool ny_nyq, nz_nyq;
       const int my = mode(static_cast<int>(y_begin_ + jl), ny, ny_nyq);
       const int mz = mode(k, nz, nz_nyq);
@@ -135,9 +166,9 @@ void SpectralStokes::project(const PeriodicBox &box, double mu, double filter_va
         // |base + m e_x|^2 = ex2 (m + b)^2 + c0
         const double b = (base[0] * ex[0] + base[1] * ex[1] + base[2] * ex[2]) / ex2;
         const double c0 = base[0] * base[0] + base[1] * base[1] + base[2] * base[2] - b * b * ex2;
-        gaussian_row(b, 1.0, 1.0 / std::sqrt(2.0 * filter_variance * ex2), nxc, filter_.data());
+        gaussian_row(b, 1.0, 1.0 / std::sqrt(2.0 * filter_variance * ex2), nxc, filter.data());
         const double fc = std::exp(-filter_variance * c0);
-        for (double &v : filter_) v *= fc;
+        for (double &v : filter) v *= fc;
       }
       for (int i = 0; i < nxc; i++) {
         bool nx_nyq;
@@ -149,13 +180,14 @@ void SpectralStokes::project(const PeriodicBox &box, double mu, double filter_va
         }
         const double kv[3] = {base[0] + mx * ex[0], base[1] + mx * ex[1], base[2] + mx * ex[2]};
         const double k2 = kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2];
-        const double g = filter_[i] * scale / k2, inv_k2 = 1.0 / k2;
+        const double g = filter[i] * scale / k2, inv_k2 = 1.0 / k2;
         for (int part = 0; part < 2; part++) {
           const double kf = (kv[0] * f[0][part] + kv[1] * f[1][part] + kv[2] * f[2][part]) * inv_k2;
           for (int c = 0; c < 3; c++) f[c][part] = g * (f[c][part] - kv[c] * kf);
         }
       }
     }
+  }
 }
 
 void SpectralStokes::solve(const PeriodicBox &box, double mu, double filter_variance)

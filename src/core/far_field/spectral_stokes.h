@@ -8,7 +8,11 @@
    The grid is distributed over the communicator in slabs of z-planes (FFTW's MPI interface, r2c, three
    interleaved components in one transform, transposed output so that the k-space step needs no second
    transpose). On one rank these plans are as fast as FFTW's serial ones (doc/bench/fft_backends.md). The same object owns the grid memory; spreading writes into slab(), the solve leaves the
-   velocity there. */
+   velocity there.
+
+   Threads: FFTW's OpenMP plans (fftw3_omp, planned with the given thread count inside the MPI
+   interface, so ranks x threads works) and the projection split over k-space rows; each row is
+   independent, so only the FFT's round-off depends on the thread count. */
 
 #ifndef FCM_SPECTRAL_STOKES_H
 #define FCM_SPECTRAL_STOKES_H
@@ -20,15 +24,13 @@
 #include <fftw3-mpi.h>
 #include <mpi.h>
 
-#include <vector>
-
 namespace fcm {
 
 class SpectralStokes {
  public:
   // Throws std::invalid_argument for grids below 4 points per side (any size is exact; FFT-friendly
-  // sizes such as 2^a 3^b 5^c are fastest).
-  SpectralStokes(MPI_Comm comm, int nx, int ny, int nz, PlanEffort effort);
+  // sizes such as 2^a 3^b 5^c are fastest) or fewer than one thread.
+  SpectralStokes(MPI_Comm comm, int nx, int ny, int nz, PlanEffort effort, int threads = 1);
   ~SpectralStokes();
   SpectralStokes(const SpectralStokes &) = delete;
   SpectralStokes &operator=(const SpectralStokes &) = delete;
@@ -49,12 +51,12 @@ class SpectralStokes {
 
  private:
   MPI_Comm comm_;
+  int threads_;
   GridSlab slab_;
   ptrdiff_t y_begin_ = 0, y_count_ = 0;    // this rank's rows of the transposed k-space layout
   double *data_ = nullptr;
   size_t local_doubles_ = 0;
   fftw_plan forward_ = nullptr, backward_ = nullptr;
-  std::vector<double> filter_;    // one x row of the envelope filter
 };
 
 }    // namespace fcm
