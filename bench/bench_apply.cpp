@@ -3,12 +3,14 @@
 //   bench_apply [N a L n truncation repeats tilt]   (defaults: the seed's phi = 0.3 case, 4337 0.16 2pi 128
 //                                                    5 10 0; tilt = xy / L of a sheared box)
 //
-// Prints a table and writes it to the file named by FCM_BENCH_OUT (default bench_apply.txt).
+// Prints a table and writes it to the file named by FCM_BENCH_OUT (default bench_apply.txt). Threads
+// per rank: OMP_NUM_THREADS, one when it is unset (fix fcm's rule).
 #include "suspension.h"
 
 #include "mobility.h"
 
 #include <mpi.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -28,6 +30,7 @@ int main(int argc, char **argv)
   const double trunc = argc > 5 ? std::atof(argv[5]) : 5.0;
   const int repeats = argc > 6 ? std::atoi(argv[6]) : 10;
   const double tilt = argc > 7 ? std::atof(argv[7]) : 0.0;
+  const int threads = std::getenv("OMP_NUM_THREADS") ? omp_get_max_threads() : 1;
 
   {    // the solver's FFTW plans must go before MPI_Finalize
     const std::vector<double> x = fcmbench::random_spheres(n, a, l, 2010);
@@ -44,6 +47,7 @@ int main(int argc, char **argv)
       o.truncation = trunc;
       o.envelope_split = split;
       o.fft_effort = fcm::PlanEffort::Measure;
+      o.threads = threads;
       fcm::FcmMobility mob(MPI_COMM_WORLD, o);
       fcm::PeriodicBox box;
       box.lx = box.ly = box.lz = l;
@@ -67,7 +71,7 @@ int main(int argc, char **argv)
     const Timing split = measure(true), plain = measure(false);
 
     // bare transforms of the same size, same plan effort, same run
-    fcm::SpectralStokes bare(MPI_COMM_WORLD, ng, ng, ng, fcm::PlanEffort::Measure);
+    fcm::SpectralStokes bare(MPI_COMM_WORLD, ng, ng, ng, fcm::PlanEffort::Measure, threads);
     bare.forward();
     bare.backward();
     MPI_Barrier(MPI_COMM_WORLD);
@@ -81,7 +85,8 @@ int main(int argc, char **argv)
     if (rank == 0) {
       const double k = 1.0 / repeats;
       const double phi = n * 4.0 / 3.0 * M_PI * a * a * a / (l * l * l);
-      std::string out = "# FCM mobility apply, " + std::to_string(nranks) + " rank(s)\n";
+      std::string out = "# FCM mobility apply, " + std::to_string(nranks) + " rank(s) x " +
+          std::to_string(threads) + " thread(s)\n";
       char line[512];
       std::snprintf(line, sizeof line,
                     "# N = %d, a = %g, L = %g (phi = %.3f), grid %d^3 (a/dx = %.2f), truncation %g "

@@ -9,6 +9,7 @@
 #include "envelope.h"
 #include "envelope_spreader.h"
 #include "spectral_stokes.h"
+#include "suspension_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -154,6 +155,51 @@ TEST(Mobility, ThreadCountChangesOnlyTheFftRoundOff)
   EXPECT_LT(worst, 1e-13);
   std::printf("[ threads ] one apply, 2 and 3 threads against 1: max relative difference %.1e\n",
               worst);
+}
+
+// The lubricated step's solve (the R^L products are threaded too): a sheared suspension with close
+// pairs, 2 threads against 1; on 2 and 3 ranks as well (ctest core.mpi2, core.mpi3).
+TEST(SuspensionSolver, ThreadCountChangesOnlyRoundOff)
+{
+  fcm::PeriodicBox box = cube(9.0);
+  box.xy = 1.0;
+  const auto s = random_suspension(14, 1.0, 1.0, box, 7, 0.03);
+  const int n = s.n();
+  const auto force = random_vector(3 * n, 5), torque = random_vector(3 * n, 6);
+  const fcm::NearPairs pairs = pairs_within(s, box, 2.8);
+  ASSERT_GT(pairs.size(), 2u);
+  const double g[9] = {0, 0.4, 0, 0, 0, 0, 0, 0, 0};
+  const fcm::ImposedFlow flow = fcm::ImposedFlow::constant_gradient(g);
+  const fcm::Suspension spheres{n, s.x.data(), s.radius.data(), force.data(), torque.data()};
+  const fcm::FcmResistanceTable table = fcm::FcmResistanceTable::read(
+      std::string(FCM_SOURCE_DIR) + "/potentials/fcm_resistance_equal.table");
+  std::vector<fcm::SuspensionSolution> solutions;
+  for (int threads : {1, 2}) {
+    fcm::SuspensionOptions o;
+    o.mobility = options(32, 32, 32, 5.0);
+    o.mobility.threads = threads;
+    o.pcg = pcg(1e-9);
+    fcm::SuspensionSolver solver(MPI_COMM_WORLD, o);
+    solver.with_lubrication(table, 1e-6);
+    ASSERT_TRUE(solver.prepare(box, spheres, flow, pairs).lubrication);
+    std::vector<double> last(11 * n, 0.0), before(11 * n, 0.0);
+    solutions.push_back(solver.solve(spheres, flow, pairs, last.data(), before.data()));
+    ASSERT_TRUE(solutions.back().report.converged);
+  }
+  auto rel = [](const std::vector<double> &a, const std::vector<double> &b) {
+    double d = 0.0, scale = 0.0;
+    for (size_t i = 0; i < a.size(); i++)
+      d = std::max(d, std::abs(a[i] - b[i])), scale = std::max(scale, std::abs(b[i]));
+    return d / scale;
+  };
+  const auto &one = solutions[0], &two = solutions[1];
+  EXPECT_EQ(one.report.iterations, two.report.iterations);
+  const double dv = rel(two.velocity, one.velocity),
+               dw = rel(two.angular_velocity, one.angular_velocity),
+               ds = rel(two.stresslet, one.stresslet);
+  EXPECT_LT(std::max({dv, dw, ds}), 1e-11);
+  std::printf("[ threads ] lubricated solve, 2 threads against 1: V %.1e, Omega %.1e, S %.1e\n", dv,
+              dw, ds);
 }
 
 TEST(Mobility, ThreadCountMustBePositive)

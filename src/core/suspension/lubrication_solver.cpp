@@ -43,27 +43,57 @@ namespace {
            });
   }
 
-  // y = R x (6n each), R the velocity-force blocks of the pair corrections, summed over the ranks'
-  // shares in place (y starts at zero, so no buffer is needed)
-  void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs, const double *x,
-                        double *y)
+  // The pairs of each sphere, in pair order, and the sphere's side (0: first, 1: second) in each.
+  struct PairsOfSpheres {
+    std::vector<int> start, pair;    // sphere i's entries: [start[i], start[i + 1])
+    std::vector<char> side;
+  };
+
+  PairsOfSpheres pairs_of_spheres(int n, const LubricationPairs &pairs)
   {
-    const int n6 = 6 * mobility.particles();
-    std::fill(y, y + n6, 0.0);
-    for (size_t p = 0; p < pairs.size(); p++) {
-      const int particle[2] = {pairs.first[p], pairs.second[p]};
-      double in[12];
-      for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
-      const PairMatrix &m = pairs.correction[p];
-      for (int r = 0; r < 12; r++) {
-        double row = 0.0;
-        for (int q = 0; q < 12; q++)
-          row += m(motion_index(r / 6, r % 6), motion_index(q / 6, q % 6)) * in[q];
-        y[6 * particle[r / 6] + r % 6] += row;
+    PairsOfSpheres out;
+    out.start.assign(n + 1, 0);
+    for (size_t p = 0; p < pairs.size(); p++)
+      out.start[pairs.first[p] + 1]++, out.start[pairs.second[p] + 1]++;
+    for (int i = 0; i < n; i++) out.start[i + 1] += out.start[i];
+    out.pair.resize(out.start[n]), out.side.resize(out.start[n]);
+    std::vector<int> next(out.start.begin(), out.start.end() - 1);
+    for (size_t p = 0; p < pairs.size(); p++)
+      for (int a = 0; a < 2; a++) {
+        const int e = next[a == 0 ? pairs.first[p] : pairs.second[p]]++;
+        out.pair[e] = static_cast<int>(p), out.side[e] = static_cast<char>(a);
+      }
+    return out;
+  }
+
+  // y = R x (6n each), R the velocity-force blocks of the pair corrections, summed over the ranks'
+  // shares in place (y starts at zero, so no buffer is needed). Sphere by sphere: each thread writes its
+  // own spheres' entries, and every entry sums its pairs in pair order, the same bits for any thread
+  // count.
+  void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs,
+                        const PairsOfSpheres &by_sphere, const double *x, double *y)
+  {
+    const int n = mobility.particles();
+#pragma omp parallel for num_threads(mobility.options().threads) schedule(dynamic, 64)
+    for (int i = 0; i < n; i++) {
+      double *out = y + 6 * size_t(i);
+      std::fill(out, out + 6, 0.0);
+      for (int e = by_sphere.start[i]; e < by_sphere.start[i + 1]; e++) {
+        const int p = by_sphere.pair[e], a = by_sphere.side[e];
+        const int particle[2] = {pairs.first[p], pairs.second[p]};
+        double in[12];
+        for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
+        const PairMatrix &m = pairs.correction[p];
+        for (int r = 0; r < 6; r++) {
+          double row = 0.0;
+          for (int q = 0; q < 12; q++)
+            row += m(motion_index(a, r), motion_index(q / 6, q % 6)) * in[q];
+          out[r] += row;
+        }
       }
     }
     if (mobility.ranks() > 1)
-      MPI_Allreduce(MPI_IN_PLACE, y, n6, MPI_DOUBLE, MPI_SUM, mobility.comm());
+      MPI_Allreduce(MPI_IN_PLACE, y, 6 * n, MPI_DOUBLE, MPI_SUM, mobility.comm());
   }
 
   /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
@@ -74,13 +104,13 @@ namespace {
   class LubricatedSystem : public CgSystem {
    public:
     LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,
-                     const LubricationPairs &pairs, const std::vector<char> &paired,
-                     bool constrain) :
+                     const LubricationPairs &pairs, const PairsOfSpheres &by_sphere,
+                     const std::vector<char> &paired, bool constrain) :
         mobility_(mobility),
-        problem_(problem), pairs_(pairs), paired_(paired), constrain_(constrain),
-        n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)), ang_(3 * size_t(n_)),
-        out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)), gamma_(6 * size_t(n_)),
-        resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_))
+        problem_(problem), pairs_(pairs), by_sphere_(by_sphere), paired_(paired),
+        constrain_(constrain), n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)),
+        ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
+        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_))
     {
       const double mu = mobility.options().viscosity;
       for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
@@ -120,7 +150,7 @@ namespace {
     void precondition(const Vec &r, Vec &z) override    // eq. 49, 54: (R r_f, kappa r_s)
     {
       const size_t nf = 6 * size_t(n_);
-      apply_resistance(mobility_, pairs_, r.data(), z.data());
+      apply_resistance(mobility_, pairs_, by_sphere_, r.data(), z.data());
       for (int i = 0; i < n_; i++)
         for (int c = 0; c < 5; c++) z[nf + 5 * i + c] = kappa_[i] * r[nf + 5 * i + c];
     }
@@ -164,6 +194,7 @@ namespace {
     FcmMobility &mobility_;
     const MobilityProblem &problem_;
     const LubricationPairs &pairs_;
+    const PairsOfSpheres &by_sphere_;
     const std::vector<char> &paired_;
     bool constrain_;
     int n_;
@@ -222,7 +253,8 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
     }
   });
 
-  LubricatedSystem system(mobility, problem, pairs, paired, constrain);
+  const PairsOfSpheres by_sphere = pairs_of_spheres(n, pairs);
+  LubricatedSystem system(mobility, problem, pairs, by_sphere, paired, constrain);
   system.strain_scale = strain_scale;
 
   // warm start: psi_0 = previous gamma on the paired particles, F_0 = R psi_0, S_0 = previous S_tot
@@ -233,7 +265,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
                    psi0[6 * i + 3 + c] = sol.angular_velocity[3 * i + c];
   system.restrict_to_pairs(psi0.data());
   Vec f0(nf);
-  apply_resistance(mobility, pairs, psi0.data(), f0.data());
+  apply_resistance(mobility, pairs, by_sphere, psi0.data(), f0.data());
   if (!constrain) std::fill(sol.fcm_dipole, sol.fcm_dipole + 5 * n, 0.0);
   std::copy(f0.begin(), f0.end(), x.begin());
   std::copy(sol.fcm_dipole, sol.fcm_dipole + ns, x.begin() + nf);
