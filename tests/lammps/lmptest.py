@@ -47,8 +47,9 @@ class LammpsRun:
         return tables[-1] if tables else []
 
 
-def run_lmp(script, nprocs=1, files=None, check=True, workdir=None):
-    """Run the input text `script` in a fresh folder (or `workdir`); `files` maps names to contents."""
+def run_lmp(script, nprocs=1, files=None, check=True, workdir=None, env=None):
+    """Run the input text `script` in a fresh folder (or `workdir`); `files` maps names to contents;
+    `env` maps environment variables to values, None to remove them (OMP_NUM_THREADS: threads per rank)."""
     if not LMP:
         raise unittest.SkipTest("FCM_LMP is not set: run through ctest --test-dir build")
     workdir = workdir or tempfile.mkdtemp(prefix="fcmtest-")
@@ -58,9 +59,15 @@ def run_lmp(script, nprocs=1, files=None, check=True, workdir=None):
     with open(os.path.join(workdir, "in.test"), "w") as fh:
         fh.write(script)
     cmd = [LMP, "-nocite", "-echo", "log", "-in", "in.test", "-log", "log.lammps", "-screen", "none"]
+    environment = dict(os.environ)
+    for key, value in (env or {}).items():
+        if value is None:
+            environment.pop(key, None)
+        else:
+            environment[key] = str(value)
     if nprocs > 1:
         cmd = ["mpirun", "-np", str(nprocs)] + cmd
-    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=240)
+    proc = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=240, env=environment)
     log_path = os.path.join(workdir, "log.lammps")
     log = ""
     if os.path.exists(log_path):
