@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 int main(int argc, char **argv)
@@ -38,6 +39,7 @@ int main(int argc, char **argv)
     // the default (envelope split, envelope_split.h) and the unsplit envelopes, in the same run
     struct Timing {
       fcm::PhaseTimes full, mono;
+      double cpu = 0.0;    // rank 0's processor seconds (all its threads) per full apply
       int points = 0;
       double filter = 0.0;
     };
@@ -57,8 +59,10 @@ int main(int argc, char **argv)
       mob.apply({f.data(), t.data(), s.data()}, {v.data(), w.data(), e.data()});    // warm-up
       Timing r;
       mob.times.reset();
+      const std::clock_t c0 = std::clock();
       for (int q = 0; q < repeats; q++)
         mob.apply({f.data(), t.data(), s.data()}, {v.data(), w.data(), e.data()});
+      r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC / repeats;
       r.full = mob.times;
       mob.times.reset();
       for (int q = 0; q < repeats; q++)
@@ -115,7 +119,9 @@ int main(int argc, char **argv)
                     plain.mono.total() * k);
       out += line;
       std::snprintf(line, sizeof line,
-                    "bare_fft_pair    %12.5f   (3 components forward + backward)\n", fft);
+                    "bare_fft_pair    %12.5f   (3 components forward + backward)\n"
+                    "cpu_per_apply    %12.5f   (rank 0, all threads; F,T,S -> V,Omega,E, split)\n",
+                    fft, split.cpu);
       out += line;
       auto si = [&](const Timing &t) {
         return (t.full.spread + t.full.integrate) * k / fft;

@@ -24,25 +24,28 @@ if [[ $what == threads || $what == all ]]; then
   # one node's two cores as 1 rank x 1 thread, 1 rank x 2 threads and 2 ranks x 1 thread: one apply
   # (F, T, S -> V, Omega, E, envelope split) and the bare FFT pair, at the seed's phi = 0.3 case (128^3)
   # and at N = 20000, phi = 0.3 on 192^3 (a/dx 2.9). One rank runs without mpirun, whose default
-  # binding to one core would put both threads on it.
+  # binding to one core would put both threads on it. Threads wait passively and are not bound: on a
+  # machine shared with other jobs a spinning or pinned thread waits for a descheduled sibling.
   report="$out/threads.txt"
   {
-    echo "# layout (ranks x threads), seconds per apply by phase, and the bare FFT pair (3 components)"
+    echo "# layout (ranks x threads), seconds per apply by phase, the bare FFT pair (3 components), and"
+    echo "# rank 0's processor seconds per apply (all its threads: on a busy machine, the work done apart"
+    echo "# from the waiting)"
     echo "# load before: $(uptime)"
-    printf "%-8s %-10s %8s %8s %8s %8s %8s %8s %8s %8s\n" grid layout spread fwd_fft project bwd_fft \
-      integrate reduce total fft_pair
+    printf "%-8s %-10s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n" grid layout spread fwd_fft project bwd_fft \
+      integrate reduce total fft_pair cpu
     for c in "4337 0.16 128 10" "20000 0.0961 192 5"; do
       read -r n a g reps <<< "$c"
       for layout in "1 1" "1 2" "2 1"; do
         read -r np nt <<< "$layout"
         launch=()
         ((np == 1)) || launch=(mpirun -np "$np")
-        OMP_NUM_THREADS=$nt OMP_PROC_BIND=spread FCM_BENCH_OUT=/tmp/fcm_threads.txt \
+        OMP_NUM_THREADS=$nt OMP_WAIT_POLICY=passive FCM_BENCH_OUT=/tmp/fcm_threads.txt \
           "${launch[@]}" "$bin/bench_apply" "$n" "$a" 6.283185307179586 "$g" 5 "$reps" > /dev/null
         awk -v g="$g^3" -v l="${np}x${nt}" '
           /^spread/{s=$2} /^forward_fft/{f=$2} /^project/{p=$2} /^backward_fft/{b=$2}
-          /^integrate/{i=$2} /^reduce/{r=$2} /^total/{t=$2} /^bare_fft_pair/{bf=$2}
-          END{printf "%-8s %-10s %8s %8s %8s %8s %8s %8s %8s %8s\n", g, l, s, f, p, b, i, r, t, bf}' \
+          /^integrate/{i=$2} /^reduce/{r=$2} /^total/{t=$2} /^bare_fft_pair/{bf=$2} /^cpu_per/{c=$2}
+          END{printf "%-8s %-10s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n", g, l, s, f, p, b, i, r, t, bf, c}' \
           /tmp/fcm_threads.txt
       done
     done

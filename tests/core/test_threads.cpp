@@ -176,7 +176,7 @@ TEST(SuspensionSolver, ThreadCountChangesOnlyRoundOff)
   std::vector<fcm::SuspensionSolution> solutions;
   for (int threads : {1, 2}) {
     fcm::SuspensionOptions o;
-    o.mobility = options(32, 32, 32, 5.0);
+    o.mobility = options(24, 24, 24, 5.0);
     o.mobility.threads = threads;
     o.pcg = pcg(1e-9);
     fcm::SuspensionSolver solver(MPI_COMM_WORLD, o);
