@@ -346,8 +346,9 @@ run 1
 """
         u0 = f / (6.0 * math.pi * mu * a)
         want = -u0 * hasimoto(a / l)
-        for nprocs in (1, 2):
-            run = run_lmp(script, nprocs=nprocs)
+        # and with 2 threads: the re-plan registers FFTW's threaded planners again as well
+        for nprocs, threads in ((1, None), (2, None), (1, 2)):
+            run = run_lmp(script, nprocs=nprocs, env={"OMP_NUM_THREADS": threads})
             with open(run.path("out.dump")) as fh:
                 snapshots = fh.read().split("ITEM: TIMESTEP")[1:]
             # steps 0 to 3 (a run does not write a step twice); step 3 comes after fix fcm's re-plan
@@ -356,8 +357,8 @@ run 1
                 lines = snap.splitlines()
                 cols = next(w.split()[2:] for w in lines if w.startswith("ITEM: ATOMS"))
                 atom = dict(zip(cols, map(float, lines[-1].split())))
-                print(f"PPPM beside fix fcm, {nprocs} ranks, snapshot {k}: vz {atom['vz']:.9f}, "
-                      f"Hasimoto {want:.9f}, relative {atom['vz'] / want - 1:.1e}")
+                print(f"PPPM beside fix fcm, {nprocs} ranks x {threads or 1} threads, snapshot {k}: "
+                      f"vz {atom['vz']:.9f}, Hasimoto {want:.9f}, relative {atom['vz'] / want - 1:.1e}")
                 self.assertAlmostEqual(atom["vz"] / want, 1.0, delta=5e-4, msg=f"{nprocs} ranks, snapshot {k}")
                 for c in ("vx", "vy"):
                     self.assertLess(abs(atom[c]), 5e-4 * u0, msg=f"{c}, {nprocs} ranks, snapshot {k}")
