@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages the project needs (compilers, MPI, FFTW, Eigen, GoogleTest, Python helpers).
 # Idempotent: does nothing when every package is already installed. Needs root (or sudo).
+# libfftw3-dev carries FFTW's OpenMP library (fftw3_omp) as well; g++ brings OpenMP (libgomp).
 set -euo pipefail
 pkgs=(cmake g++ make ccache git xz-utils pkg-config
       libopenmpi-dev openmpi-bin libfftw3-dev libfftw3-mpi-dev libeigen3-dev libgtest-dev
