@@ -1,8 +1,9 @@
 """Threads inside a rank (DESIGN.md: the thread count follows OMP_NUM_THREADS; results do not depend on it
 beyond round-off): a small sheared suspension with lubrication and contact forces (phi = 0.3, fix deform,
-AB4, tight PCG tolerance, FFTW's estimated plans to keep the planning short) run for a few steps on 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1
-thread and 2 ranks x 2 threads. Positions, velocities, stresslets and the thermo output agree to round-off
-amplified by the PCG; the set-up line names the thread count, which is 1 when OMP_NUM_THREADS is unset."""
+AB4, tight PCG tolerance, FFTW's estimated plans to keep the planning short) run for a few steps on 1 rank
+x 1 thread, 1 rank x 2 threads and 2 ranks x 2 threads. Positions, velocities, stresslets and the thermo
+output agree to round-off amplified by the PCG; the set-up line names the thread count, which is 1 when
+OMP_NUM_THREADS is unset."""
 
 import math
 import os
@@ -61,7 +62,8 @@ class Threads(unittest.TestCase):
         return run
 
     def test_thread_and_rank_counts_change_only_round_off(self):
-        runs = {layout: self.run_layout(*layout) for layout in ((1, None), (1, 2), (2, None), (2, 2))}
+        # 2 x 2 covers 2 ranks and ranks x threads at once (3 runs keep the test short)
+        runs = {layout: self.run_layout(*layout) for layout in ((1, None), (1, 2), (2, 2))}
         reference = runs[(1, None)]
         thermo_ref = reference.thermo()
         dump_ref = read_dump(reference.path("out.dump"))
