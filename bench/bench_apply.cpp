@@ -3,16 +3,19 @@
 //   bench_apply [N a L n truncation repeats tilt]   (defaults: the seed's phi = 0.3 case, 4337 0.16 2pi 128
 //                                                    5 10 0; tilt = xy / L of a sheared box)
 //
-// Prints a table and writes it to the file named by FCM_BENCH_OUT (default bench_apply.txt).
+// Prints a table and writes it to the file named by FCM_BENCH_OUT (default bench_apply.txt). Threads
+// per rank: OMP_NUM_THREADS, one when it is unset (fix fcm's rule).
 #include "suspension.h"
 
 #include "mobility.h"
 
 #include <mpi.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 int main(int argc, char **argv)
@@ -28,6 +31,7 @@ int main(int argc, char **argv)
   const double trunc = argc > 5 ? std::atof(argv[5]) : 5.0;
   const int repeats = argc > 6 ? std::atoi(argv[6]) : 10;
   const double tilt = argc > 7 ? std::atof(argv[7]) : 0.0;
+  const int threads = std::getenv("OMP_NUM_THREADS") ? omp_get_max_threads() : 1;
 
   {    // the solver's FFTW plans must go before MPI_Finalize
     const std::vector<double> x = fcmbench::random_spheres(n, a, l, 2010);
@@ -35,6 +39,7 @@ int main(int argc, char **argv)
     // the default (envelope split, envelope_split.h) and the unsplit envelopes, in the same run
     struct Timing {
       fcm::PhaseTimes full, mono;
+      double cpu = 0.0;    // rank 0's processor seconds (all its threads) per full apply
       int points = 0;
       double filter = 0.0;
     };
@@ -44,6 +49,7 @@ int main(int argc, char **argv)
       o.truncation = trunc;
       o.envelope_split = split;
       o.fft_effort = fcm::PlanEffort::Measure;
+      o.threads = threads;
       fcm::FcmMobility mob(MPI_COMM_WORLD, o);
       fcm::PeriodicBox box;
       box.lx = box.ly = box.lz = l;
@@ -53,8 +59,10 @@ int main(int argc, char **argv)
       mob.apply({f.data(), t.data(), s.data()}, {v.data(), w.data(), e.data()});    // warm-up
       Timing r;
       mob.times.reset();
+      const std::clock_t c0 = std::clock();
       for (int q = 0; q < repeats; q++)
         mob.apply({f.data(), t.data(), s.data()}, {v.data(), w.data(), e.data()});
+      r.cpu = double(std::clock() - c0) / CLOCKS_PER_SEC / repeats;
       r.full = mob.times;
       mob.times.reset();
       for (int q = 0; q < repeats; q++)
@@ -67,7 +75,7 @@ int main(int argc, char **argv)
     const Timing split = measure(true), plain = measure(false);
 
     // bare transforms of the same size, same plan effort, same run
-    fcm::SpectralStokes bare(MPI_COMM_WORLD, ng, ng, ng, fcm::PlanEffort::Measure);
+    fcm::SpectralStokes bare(MPI_COMM_WORLD, ng, ng, ng, fcm::PlanEffort::Measure, threads);
     bare.forward();
     bare.backward();
     MPI_Barrier(MPI_COMM_WORLD);
@@ -81,7 +89,8 @@ int main(int argc, char **argv)
     if (rank == 0) {
       const double k = 1.0 / repeats;
       const double phi = n * 4.0 / 3.0 * M_PI * a * a * a / (l * l * l);
-      std::string out = "# FCM mobility apply, " + std::to_string(nranks) + " rank(s)\n";
+      std::string out = "# FCM mobility apply, " + std::to_string(nranks) + " rank(s) x " +
+          std::to_string(threads) + " thread(s)\n";
       char line[512];
       std::snprintf(line, sizeof line,
                     "# N = %d, a = %g, L = %g (phi = %.3f), grid %d^3 (a/dx = %.2f), truncation %g "
@@ -110,7 +119,9 @@ int main(int argc, char **argv)
                     plain.mono.total() * k);
       out += line;
       std::snprintf(line, sizeof line,
-                    "bare_fft_pair    %12.5f   (3 components forward + backward)\n", fft);
+                    "bare_fft_pair    %12.5f   (3 components forward + backward)\n"
+                    "cpu_per_apply    %12.5f   (rank 0, all threads; F,T,S -> V,Omega,E, split)\n",
+                    fft, split.cpu);
       out += line;
       auto si = [&](const Timing &t) {
         return (t.full.spread + t.full.integrate) * k / fft;
