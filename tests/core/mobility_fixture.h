@@ -99,6 +99,22 @@ inline std::vector<double> random_vector(size_t n, unsigned seed)
   return v;
 }
 
+// The grid's quadrature of the integral of g . u over the box: the sum over this slab's points of the
+// three components' products, times the cell volume (the adjointness tests of spreading)
+inline double grid_inner_product(const fcm::GridSlab &g, const std::vector<double> &u,
+                                 double volume)
+{
+  double sum = 0.0;
+  for (int k = 0; k < g.z_count; k++)
+    for (int j = 0; j < g.ny; j++)
+      for (int i = 0; i < g.nx; i++)
+        for (int c = 0; c < 3; c++) {
+          const size_t idx = ((size_t(k) * g.ny + j) * g.nx_padded + i) * 3 + c;
+          sum += g.data[idx] * u[idx];
+        }
+  return sum * volume / (double(g.nx) * g.ny * g.nz);
+}
+
 }    // namespace fcmtest
 
 #endif

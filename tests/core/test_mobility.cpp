@@ -134,15 +134,7 @@ TEST(Mobility, SpreadingIsTheAdjointOfIntegration)
       spreader.spread({f.data(), t.data(), st.data()}, grid.slab());
       const fcm::GridSlab &g = grid.slab();
       const auto u = random_vector(size_t(g.z_count) * g.ny * g.nx_padded * 3, 4);
-      double lhs = 0.0;
-      for (int k = 0; k < g.z_count; k++)
-        for (int j = 0; j < g.ny; j++)
-          for (int i = 0; i < g.nx; i++)
-            for (int c = 0; c < 3; c++) {
-              const size_t idx = ((size_t(k) * g.ny + j) * g.nx_padded + i) * 3 + c;
-              lhs += g.data[idx] * u[idx];
-            }
-      lhs *= box.volume() / (double(g.nx) * g.ny * g.nz);
+      const double lhs = grid_inner_product(g, u, box.volume());
       std::vector<double> ug(u);
       fcm::GridSlab field = g;
       field.data = ug.data();
@@ -319,8 +311,7 @@ TEST(Mobility, DumbInputs)
   // no particles: nothing to do, nothing breaks
   m.set_configuration(cube(4.0), 0, nullptr, nullptr);
   fcm::MobilityProblem pb;
-  const fcm::SolveReport rep =
-      fcm::solve_mobility(m, pb, {nullptr, nullptr, nullptr}, true, pcg());
+  const fcm::SolveReport rep = fcm::solve_mobility(m, pb, {nullptr, nullptr, nullptr}, true, pcg());
   EXPECT_EQ(rep.applies, 0);
 
   // a particle outside the cell is its periodic image

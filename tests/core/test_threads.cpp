@@ -103,15 +103,7 @@ TEST(EnvelopeSpreader, ThreadedSpreadingIsTheAdjointOfIntegration)
     spreader.spread({f.data(), t.data(), st.data()}, grid.slab());
     const fcm::GridSlab &g = grid.slab();
     const auto u = random_vector(size_t(g.z_count) * g.ny * g.nx_padded * 3, 14);
-    double lhs = 0.0;
-    for (int k = 0; k < g.z_count; k++)
-      for (int j = 0; j < g.ny; j++)
-        for (int i = 0; i < g.nx; i++)
-          for (int q = 0; q < 3; q++) {
-            const size_t idx = ((size_t(k) * g.ny + j) * g.nx_padded + i) * 3 + q;
-            lhs += g.data[idx] * u[idx];
-          }
-    lhs *= c.box.volume() / (double(g.nx) * g.ny * g.nz);
+    const double lhs = grid_inner_product(g, u, c.box.volume());
     std::vector<double> ug(u);
     fcm::GridSlab field = g;
     field.data = ug.data();
