@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace fcmtest {
@@ -99,20 +100,36 @@ inline std::vector<double> random_vector(size_t n, unsigned seed)
   return v;
 }
 
-// The grid's quadrature of the integral of g . u over the box: the sum over this slab's points of the
-// three components' products, times the cell volume (the adjointness tests of spreading)
-inline double grid_inner_product(const fcm::GridSlab &g, const std::vector<double> &u,
-                                 double volume)
+// Both sides of the adjointness of spreading and integration for random moments (seeds from `seed`) and a
+// random field u: <spread(F, T, S), u> by the grid's quadrature (the sum over the slab's points times the
+// cell volume) and F.V + T.W - S.E from integrate(u). The spreader must hold n particles for the grid.
+inline std::pair<double, double> spreading_adjointness(const fcm::EnvelopeSpreader &spreader,
+                                                       fcm::SpectralStokes &grid, double volume,
+                                                       int n, unsigned seed)
 {
-  double sum = 0.0;
+  const auto f = random_vector(3 * n, seed), t = random_vector(3 * n, seed + 1),
+             st = random_vector(5 * n, seed + 2);
+  grid.zero();
+  spreader.spread({f.data(), t.data(), st.data()}, grid.slab());
+  const fcm::GridSlab &g = grid.slab();
+  std::vector<double> u = random_vector(size_t(g.z_count) * g.ny * g.nx_padded * 3, seed + 3);
+  double lhs = 0.0;
   for (int k = 0; k < g.z_count; k++)
     for (int j = 0; j < g.ny; j++)
       for (int i = 0; i < g.nx; i++)
         for (int c = 0; c < 3; c++) {
           const size_t idx = ((size_t(k) * g.ny + j) * g.nx_padded + i) * 3 + c;
-          sum += g.data[idx] * u[idx];
+          lhs += g.data[idx] * u[idx];
         }
-  return sum * volume / (double(g.nx) * g.ny * g.nz);
+  lhs *= volume / (double(g.nx) * g.ny * g.nz);
+  fcm::GridSlab field = g;
+  field.data = u.data();
+  std::vector<double> v(3 * n, 0.0), w(3 * n, 0.0), e(5 * n, 0.0);
+  spreader.integrate(field, {v.data(), w.data(), e.data()});
+  double rhs = 0.0;
+  for (int q = 0; q < 3 * n; q++) rhs += f[q] * v[q] + t[q] * w[q];
+  for (int q = 0; q < 5 * n; q++) rhs -= st[q] * e[q];
+  return {lhs, rhs};
 }
 
 }    // namespace fcmtest

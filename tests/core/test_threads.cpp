@@ -97,21 +97,7 @@ TEST(EnvelopeSpreader, ThreadedSpreadingIsTheAdjointOfIntegration)
                              fcm::PlanEffort::Estimate);
     fcm::EnvelopeSpreader spreader(4.0, 3);
     spreader.set_particles(c.box, grid.slab(), n, c.s.x.data(), c.s.radius.data());
-    const auto f = random_vector(3 * n, 11), t = random_vector(3 * n, 12),
-               st = random_vector(5 * n, 13);
-    grid.zero();
-    spreader.spread({f.data(), t.data(), st.data()}, grid.slab());
-    const fcm::GridSlab &g = grid.slab();
-    const auto u = random_vector(size_t(g.z_count) * g.ny * g.nx_padded * 3, 14);
-    const double lhs = grid_inner_product(g, u, c.box.volume());
-    std::vector<double> ug(u);
-    fcm::GridSlab field = g;
-    field.data = ug.data();
-    std::vector<double> v(3 * n, 0.0), w(3 * n, 0.0), e(5 * n, 0.0);
-    spreader.integrate(field, {v.data(), w.data(), e.data()});
-    double rhs = 0.0;
-    for (int q = 0; q < 3 * n; q++) rhs += f[q] * v[q] + t[q] * w[q];
-    for (int q = 0; q < 5 * n; q++) rhs -= st[q] * e[q];
+    const auto [lhs, rhs] = spreading_adjointness(spreader, grid, c.box.volume(), n, 11);
     EXPECT_NEAR(lhs, rhs, 1e-12 * std::abs(lhs)) << c.name;
   }
 }
