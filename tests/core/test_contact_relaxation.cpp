@@ -6,6 +6,7 @@
 #include "adams_bashforth.h"
 #include "contact_exponential.h"
 #include "contact_relaxation.h"
+#include "time_step_guard.h"
 
 #include <gtest/gtest.h>
 
@@ -91,4 +92,44 @@ TEST(AdamsBashforth, StableOrder)
   EXPECT_EQ(fcm::stable_adams_bashforth_order(0.8, 4, 0.5), 1);
   EXPECT_EQ(fcm::stable_adams_bashforth_order(50.0, 4, 0.5), 1);
   EXPECT_EQ(fcm::stable_adams_bashforth_order(0.0, 2, 0.5), 2);
+}
+
+TEST(StiffestGap, ClosingRateOfThePairsIncludingTheImagesFlow)
+{
+  // two spheres of radius 1 at gap eps = 0.01 along x, closing at 0.3 (no contact law): rate =
+  // (closing speed / a) / eps; a second pair, at rest but seen across the periodic image in y of a
+  // shear u = (y, 0, 0), closes at the image's relative flow, G (r - (x_j - x_i)) . r_hat
+  const double eps = 0.01, box = 10.0;
+  fcm::NearPairs pairs;
+  pairs.first = {0, 2}, pairs.second = {1, 3};
+  // pair 1: r along x; pair 2: r = (d/sqrt2)(1, -1, 0) reaching sphere 3 through the image at y - box
+  const double d = 2.0 + eps, h = d / std::sqrt(2.0);
+  pairs.separation = {d, 0, 0, h, -h, 0};
+  const std::vector<double> x = {0, 0, 0, d, 0, 0, 5, 0.5 * h, 0, 5 + h, box - 0.5 * h, 0};
+  const std::vector<double> radius(4, 1.0);
+  std::vector<double> v(12, 0.0);
+  v[0] = 0.15, v[3] = -0.15;    // pair 1 closes at 0.3
+  const double g[9] = {0, 1, 0, 0, 0, 0, 0, 0, 0};
+  const auto flow = fcm::ImposedFlow::constant_gradient(g);
+  const fcm::GapRelaxation fluid{1.0, true, 1e-6};
+  // the image shift of pair 2 is (0, -box, 0): its relative flow G (0, -box, 0) = (-box, 0, 0), closing
+  // at box / sqrt2 along r_hat = (1, -1, 0)/sqrt2; the velocities themselves include no imposed flow here
+  const fcm::StiffestGap both =
+      fcm::stiffest_gap(pairs, x.data(), radius.data(), v.data(), flow, nullptr, fluid);
+  EXPECT_EQ(both.pair, 1);
+  EXPECT_NEAR(both.rate, box / std::sqrt(2.0) / eps, 1e-9 * both.rate);
+  const fcm::StiffestGap alone = fcm::stiffest_gap(pairs, x.data(), radius.data(), v.data(),
+                                                   fcm::ImposedFlow(), nullptr, fluid);
+  EXPECT_EQ(alone.pair, 0);
+  EXPECT_NEAR(alone.rate, 0.3 / eps, 1e-9 * alone.rate);
+  // an opening pair adds nothing, and below the lubrication floor neither does a closing one
+  v[0] = -0.15, v[3] = 0.15;
+  EXPECT_EQ(fcm::stiffest_gap(pairs, x.data(), radius.data(), v.data(), fcm::ImposedFlow(), nullptr,
+                              fluid)
+                .rate,
+            0.0);
+  EXPECT_EQ(
+      fcm::stiffest_gap(pairs, x.data(), radius.data(), v.data(), flow, nullptr, {1.0, true, 0.1})
+          .rate,
+      0.0);
 }
