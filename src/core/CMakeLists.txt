@@ -27,6 +27,8 @@ add_library(fcmcore STATIC
   contact/contact_relaxation.cpp
   suspension/imposed_flow.cpp
   suspension/lubrication_solver.cpp
+  suspension/pair_products.cpp
+  suspension/pairwise_preconditioner.cpp
   suspension/preconditioned_cg.cpp
   suspension/solve_plan.cpp
   suspension/stresslet_solver.cpp

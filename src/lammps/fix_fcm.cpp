@@ -91,9 +91,9 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
     lubrication_gap_floor(0.0), mu_user(0.0), order(AB4), guard_flag(1), guard_order(AB4),
-    warned_stiffness(false), converge_error(0), flow_flag(0), state(nullptr), nhistory(0),
-    history_dt(0.0), restored(false), setup_logged(false), virial(nullptr), warned_skin(false),
-    deform_fix(nullptr), advance_deferred(false)
+    warned_stiffness(false), warned_preconditioner(false), converge_error(0), flow_flag(0),
+    state(nullptr), nhistory(0), history_dt(0.0), restored(false), setup_logged(false),
+    virial(nullptr), warned_skin(false), deform_fix(nullptr), advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -169,6 +169,17 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix fcm warmstart {} unknown: use extrapolate or last", v);
       iarg += 2;
+    } else if (key == "precondition") {
+      need(1, "precondition");
+      const std::string v = arg[iarg + 1];
+      if (v == "pairwise")
+        options->preconditioner = fcm::LubricatedPreconditioner::Pairwise;
+      else if (v == "lubrication")
+        options->preconditioner = fcm::LubricatedPreconditioner::Lubrication;
+      else
+        error->all(FLERR, "Fix fcm precondition {} unknown: use pairwise or lubrication (eq. 47)",
+                   v);
+      iarg += 2;
     } else if (key == "stresslet") {
       need(1, "stresslet");
       options->stresslets = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -243,6 +254,7 @@ int FixFCM::setmask()
 void FixFCM::init()
 {
   warned_stiffness = false;
+  warned_preconditioner = false;
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix fcm requires atom_style sphere (radius, omega, torque)");
   if (domain->dimension != 3) error->all(FLERR, "Fix fcm requires a 3d simulation");
@@ -550,6 +562,14 @@ void FixFCM::solve(Mode mode)
     if (converge_error) error->all(FLERR, msg);
     if (comm->me == 0) error->warning(FLERR, msg);
   }
+  if (report.preconditioner_fallback && !warned_preconditioner && comm->me == 0) {
+    error->warning(FLERR,
+                   "Fix fcm: the pairwise preconditioner's resistance matrix was not positive "
+                   "definite at step {}; eq. 47's preconditioner was used for that solve (warned "
+                   "once per run)",
+                   update->ntimestep);
+    warned_preconditioner = true;
+  }
 
   double **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -713,10 +733,11 @@ void FixFCM::log_setup() const
       flow_text);
   if (plan.forces) text += " force monopoles,";
   if (plan.torques) text += " torque dipoles,";
+  const bool pairwise = options->preconditioner == fcm::LubricatedPreconditioner::Pairwise;
   if (plan.lubrication)
-    text += plan.stresslets
-        ? " lubrication and stresslets (coupled PCG eq. 43-59, preconditioner eq. 47)\n"
-        : " lubrication (coupled PCG eq. 43-59, no stresslets)\n";
+    text += fmt::format(" lubrication{} (coupled PCG eq. 43-59, preconditioner {})\n",
+                        plan.stresslets ? " and stresslets" : ", no stresslets",
+                        pairwise ? "pairwise" : "eq. 47");
   else
     text += plan.stresslets ? " stresslets (PCG eq. 33, preconditioner eq. 34)\n"
                             : " no stresslets\n";

@@ -85,18 +85,19 @@ class FixFCM : public Fix {
   std::shared_ptr<fcm::FcmResistanceLibrary>
       lubrication_functions;    // the FCM functions the solver's model was built from
   double lubrication_gap_floor;
-  double mu_user;           // viscosity as given (pressure x time units)
-  int order;                // Integrator
-  int guard_flag;           // lower the Adams-Bashforth order on steps too stiff for it
-  int guard_order;          // the highest order the contact stiffness of the last solve allows
-  bool warned_stiffness;    // the stiffness warning is given once per run
-  int converge_error;       // 1: a PCG that does not converge is an error, 0: a warning
-  int flow_flag;            // user gave a constant velocity gradient
-  double flow[9];           // g_ij row-major, u_inf_i = g_ij x_j
-  double **state;           // NSTATE columns per atom
-  int nhistory;             // valid entries of the velocity history
-  double history_dt;        // time step the history was built with
-  bool restored;            // state came from a restart file: the first setup keeps it
+  double mu_user;                // viscosity as given (pressure x time units)
+  int order;                     // Integrator
+  int guard_flag;                // lower the Adams-Bashforth order on steps too stiff for it
+  int guard_order;               // the highest order the contact stiffness of the last solve allows
+  bool warned_stiffness;         // the stiffness warning is given once per run
+  bool warned_preconditioner;    // the pairwise preconditioner's fallback warning, once per run
+  int converge_error;            // 1: a PCG that does not converge is an error, 0: a warning
+  int flow_flag;                 // user gave a constant velocity gradient
+  double flow[9];                // g_ij row-major, u_inf_i = g_ij x_j
+  double **state;                // NSTATE columns per atom
+  int nhistory;                  // valid entries of the velocity history
+  double history_dt;             // time step the history was built with
+  bool restored;                 // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
   std::string id_virial;    // the internal compute pressure NULL virial (the fix's ID + "_virial")

@@ -76,6 +76,7 @@ fcm::LubricationPairs rank_share(const fcm::LubricationPairs &pairs, MPI_Comm co
   for (size_t p = pairs.size() * me / nranks; p < pairs.size() * (me + 1) / nranks; p++) {
     share.first.push_back(pairs.first[p]), share.second.push_back(pairs.second[p]);
     share.correction.push_back(pairs.correction[p]);
+    if (p < pairs.fcm_excess.size()) share.fcm_excess.push_back(pairs.fcm_excess[p]);
     if (p < pairs.flow_shift.size()) {
       share.flow_shift.resize(share.first.size());
       share.flow_shift.back() = pairs.flow_shift[p];
@@ -411,6 +412,7 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
     pairs.first.push_back(near.first[p]), pairs.second.push_back(near.second[p]);
     pairs.correction.push_back(model.correction(1.0, 1.0, r, 1.0));
     pairs.flow_shift.push_back(model.held_flow_shift(1.0, 1.0, r, grad));
+    pairs.fcm_excess.push_back(model.fcm_pair_excess(1.0, 1.0, r, 1.0));
   }
   ASSERT_GT(pairs.size(), 3u);
   const auto force = random_vector(3 * n, 61), torque = random_vector(3 * n, 62);
@@ -419,32 +421,39 @@ TEST(LubricationSolver, RankCountDoesNotChangeTheAnswer)
   std::copy(strain, strain + 5, pb.imposed_strain);
   // on MPI_COMM_WORLD each rank holds its own contiguous share of the pairs (lubrication_solver.h)
   const fcm::LubricationPairs share = rank_share(pairs, MPI_COMM_WORLD);
-  std::vector<double> out[2][4];
-  fcm::SolveReport rep[2];
-  for (int run = 0; run < 2; run++) {
-    fcm::FcmMobility m(run == 0 ? MPI_COMM_SELF : MPI_COMM_WORLD, options(30, 30, 30, 5.0));
-    m.set_configuration(box, n, s.x.data(), s.radius.data());
-    out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
-        out[run][3].assign(3 * n, 0.0);
-    rep[run] = fcm::solve_lubricated(
-        m, pb, run == 0 ? pairs : share,
-        {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true,
-        pcg(1e-10));
-    EXPECT_TRUE(rep[run].converged);
+  for (const auto kind :
+       {fcm::LubricatedPreconditioner::Lubrication, fcm::LubricatedPreconditioner::Pairwise}) {
+    const char *name = kind == fcm::LubricatedPreconditioner::Pairwise ? "pairwise" : "eq. 47";
+    std::vector<double> out[2][4];
+    fcm::SolveReport rep[2];
+    for (int run = 0; run < 2; run++) {
+      fcm::FcmMobility m(run == 0 ? MPI_COMM_SELF : MPI_COMM_WORLD, options(30, 30, 30, 5.0));
+      m.set_configuration(box, n, s.x.data(), s.radius.data());
+      out[run][0].resize(5 * n), out[run][1].assign(5 * n, 0.0), out[run][2].assign(3 * n, 0.0),
+          out[run][3].assign(3 * n, 0.0);
+      rep[run] = fcm::solve_lubricated(
+          m, pb, run == 0 ? pairs : share,
+          {out[run][0].data(), out[run][1].data(), out[run][2].data(), out[run][3].data()}, true,
+          pcg(1e-10), kind);
+      EXPECT_TRUE(rep[run].converged);
+    }
+    EXPECT_EQ(rep[0].iterations, rep[1].iterations);
+    double worst[4] = {0, 0, 0, 0};
+    for (int f = 0; f < 4; f++) {
+      double scale = 0.0;
+      for (size_t q = 0; q < out[0][f].size(); q++)
+        worst[f] = std::max(worst[f], std::abs(out[1][f][q] - out[0][f][q])),
+        scale = std::max(scale, std::abs(out[0][f][q]));
+      worst[f] /= scale;
+    }
+    std::printf(
+        "[ lubricated ranks ] %s, %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
+        "V %.1e, Omega %.1e against one rank\n",
+        name, nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
+    // round-off through the held pair's 1/eps ~ 1e6 stiffness: eq. 47 measured 5e-11 (2 ranks), the
+    // pairwise preconditioner 1.8e-7 (2) and 4.9e-8 (3), through S's factor; both 1.5e-15 with the
+    // floor at 1e-2
+    const double limit = kind == fcm::LubricatedPreconditioner::Pairwise ? 1e-6 : 1e-9;
+    EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), limit) << nranks << " ranks, " << name;
   }
-  EXPECT_EQ(rep[0].iterations, rep[1].iterations);
-  double worst[4] = {0, 0, 0, 0};
-  for (int f = 0; f < 4; f++) {
-    double scale = 0.0;
-    for (size_t q = 0; q < out[0][f].size(); q++)
-      worst[f] = std::max(worst[f], std::abs(out[1][f][q] - out[0][f][q])),
-      scale = std::max(scale, std::abs(out[0][f][q]));
-    worst[f] /= scale;
-  }
-  std::printf(
-      "[ lubricated ranks ] %d ranks, %zu pairs, %d iterations: max rel. difference S %.1e, "
-      "V %.1e, Omega %.1e against one rank\n",
-      nranks, pairs.size(), rep[1].iterations, worst[0], worst[2], worst[3]);
-  // measured 5e-11 on 2 ranks (round-off through the held pair's 1/eps ~ 1e6 stiffness)
-  EXPECT_LT(std::max({worst[0], worst[2], worst[3]}), 1e-9) << nranks << " ranks";
 }

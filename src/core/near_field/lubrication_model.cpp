@@ -53,6 +53,29 @@ PairMatrix LubricationModel::correction(double a1, double a2, const double r[3],
                              a2, r, mu);
 }
 
+PairMatrix LubricationModel::fcm_pair_excess(double a1, double a2, const double r[3],
+                                             double mu) const
+{
+  const double dist = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+  const double eps = 2.0 * (dist - a1 - a2) / (a1 + a2);
+  if (eps > FIT_RANGE || dist == 0.0) return PairMatrix::Zero();
+  const SizeRatio &ratio = size_ratio(a2 / a1);
+  PairMatrix excess =
+      assemble_resistance(ratio.fcm.evaluate(std::max(eps, gap_floor_)), a1, a2, r, mu);
+  const double a[2] = {a1, a2};
+  for (int s = 0; s < 2; s++) {
+    const double a3 = a[s] * a[s] * a[s];
+    for (int c = 0; c < 3; c++) {
+      excess(pair_index_force(s) + c, pair_index_force(s) + c) -= 6.0 * M_PI * mu * a[s];
+      excess(pair_index_torque(s) + c, pair_index_torque(s) + c) -= 8.0 * M_PI * mu * a3;
+    }
+    for (int c = 0; c < 5; c++)
+      excess(pair_index_stresslet(s) + c, pair_index_stresslet(s) + c) +=
+          20.0 / 3.0 * M_PI * mu * a3;
+  }
+  return excess;
+}
+
 std::array<double, 6> LubricationModel::held_flow_shift(double a1, double a2, const double r[3],
                                                         const double grad[9]) const
 {

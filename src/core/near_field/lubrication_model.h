@@ -35,6 +35,12 @@ class LubricationModel {
   // there when its file lacks them); throws what check_size_ratio() throws.
   PairMatrix correction(double a1, double a2, const double r[3], double mu) const;
 
+  // The far field's two-sphere part, R_2B(FCM) - R_self(a1) - R_self(a2): the FCM two-sphere
+  // resistance of eq. 45 less the isolated spheres' (6 pi mu a, 8 pi mu a^3 and, in this convention,
+  // -(20/3) pi mu a^3), for the pairwise preconditioner (pairwise_preconditioner.h). With correction()
+  // it makes R_2B(exact) - R_self. Zero beyond the fit range, held below the floor as correction().
+  PairMatrix fcm_pair_excess(double a1, double a2, const double r[3], double mu) const;
+
   // For a pair below the gap floor, whose R^L is that of the floor's separation r_h = (a1 + a2)(1 +
   // gap_floor / 2): the imposed-flow velocities at centres moved apart symmetrically to r_h less those at
   // the real centres, grad (x_h - x) for sphere 1, then sphere 2 (grad: u_inf,i = grad[3 i + j] x_j).

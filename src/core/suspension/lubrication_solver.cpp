@@ -1,9 +1,12 @@
 #include "lubrication_solver.h"
 
+#include "pairwise_preconditioner.h"
 #include "preconditioned_cg.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 namespace fcm {
@@ -43,74 +46,30 @@ namespace {
            });
   }
 
-  // The pairs of each sphere, in pair order, and the sphere's side (0: first, 1: second) in each.
-  struct PairsOfSpheres {
-    std::vector<int> start, pair;    // sphere i's entries: [start[i], start[i + 1])
-    std::vector<char> side;
-  };
-
-  PairsOfSpheres pairs_of_spheres(int n, const LubricationPairs &pairs)
-  {
-    PairsOfSpheres out;
-    out.start.assign(n + 1, 0);
-    for (size_t p = 0; p < pairs.size(); p++)
-      out.start[pairs.first[p] + 1]++, out.start[pairs.second[p] + 1]++;
-    for (int i = 0; i < n; i++) out.start[i + 1] += out.start[i];
-    out.pair.resize(out.start[n]), out.side.resize(out.start[n]);
-    std::vector<int> next(out.start.begin(), out.start.end() - 1);
-    for (size_t p = 0; p < pairs.size(); p++)
-      for (int a = 0; a < 2; a++) {
-        const int e = next[a == 0 ? pairs.first[p] : pairs.second[p]]++;
-        out.pair[e] = static_cast<int>(p), out.side[e] = static_cast<char>(a);
-      }
-    return out;
-  }
-
-  // y = R x (6n each), R the velocity-force blocks of the pair corrections, summed over the ranks'
-  // shares in place (y starts at zero, so no buffer is needed). Sphere by sphere: each thread writes its
-  // own spheres' entries, and every entry sums its pairs in pair order, the same bits for any thread
-  // count.
+  // y = R x (6n each), R the velocity-force blocks of the pair corrections
   void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs,
                         const PairsOfSpheres &by_sphere, const double *x, double *y)
   {
-    const int n = mobility.particles();
-#pragma omp parallel for num_threads(mobility.options().threads) schedule(dynamic, 64)
-    for (int i = 0; i < n; i++) {
-      double *out = y + 6 * size_t(i);
-      std::fill(out, out + 6, 0.0);
-      for (int e = by_sphere.start[i]; e < by_sphere.start[i + 1]; e++) {
-        const int p = by_sphere.pair[e], a = by_sphere.side[e];
-        const int particle[2] = {pairs.first[p], pairs.second[p]};
-        double in[12];
-        for (int q = 0; q < 12; q++) in[q] = x[6 * particle[q / 6] + q % 6];
-        const PairMatrix &m = pairs.correction[p];
-        for (int r = 0; r < 6; r++) {
-          double row = 0.0;
-          for (int q = 0; q < 12; q++)
-            row += m(motion_index(a, r), motion_index(q / 6, q % 6)) * in[q];
-          out[r] += row;
-        }
-      }
-    }
-    if (mobility.ranks() > 1)
-      MPI_Allreduce(MPI_IN_PLACE, y, 6 * n, MPI_DOUBLE, MPI_SUM, mobility.comm());
+    pair_product(mobility, pairs.first, pairs.second, by_sphere, pairs.correction, 6, x, y);
   }
 
   /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
      particles (S_tot): A x = (R^-1 F_lub + M_Fg F_lub - M_Sg S_tot, M_FE F_lub - M_SE S_tot), one
      mobility apply with (F_lub, -S_tot) and R^-1 F_lub from the recursion of eq. 58-59, preconditioned
-     by P^-1 = diag(R, kappa) (eq. 47). The velocities accrue from the applies: eq. 61 (gamma_all) for
+     by P^-1 = diag(R, kappa) (eq. 47) or, where given, the pairwise preconditioner. The velocities accrue from the applies: eq. 61 (gamma_all) for
      the particles without neighbours, eq. 60 (gamma_paired = R^-1 F_lub) for those with. */
   class LubricatedSystem : public CgSystem {
    public:
     LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,
                      const LubricationPairs &pairs, const PairsOfSpheres &by_sphere,
-                     const std::vector<char> &paired, bool constrain) :
+                     const std::vector<char> &paired, bool constrain,
+                     const PairwisePreconditioner *pairwise) :
         mobility_(mobility),
         problem_(problem), pairs_(pairs), by_sphere_(by_sphere), paired_(paired),
-        constrain_(constrain), n_(mobility.particles()), kappa_(n_), lin_(3 * size_t(n_)),
-        ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
-        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_))
+        constrain_(constrain), pairwise_(pairwise), n_(mobility.particles()), kappa_(n_),
+        lin_(3 * size_t(n_)), ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
+        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_)),
+        inverse_of_z_(pairwise ? 6 * size_t(n_) : 0)
     {
       const double mu = mobility.options().viscosity;
       for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
@@ -149,6 +108,10 @@ namespace {
     }
     void precondition(const Vec &r, Vec &z) override    // eq. 49, 54: (R r_f, kappa r_s)
     {
+      if (pairwise_) {
+        pairwise_->apply(r, z, inverse_of_z_);
+        return;
+      }
       const size_t nf = 6 * size_t(n_);
       apply_resistance(mobility_, pairs_, by_sphere_, r.data(), z.data());
       for (int i = 0; i < n_; i++)
@@ -176,6 +139,7 @@ namespace {
       return f + s;
     }
     bool agreed(bool converged) const override { return mobility_.agreed(converged); }
+    bool flexible() const override { return pairwise_ != nullptr; }
     void stepped(double alpha) override
     {
       for (size_t k = 0; k < gamma_.size(); k++) {
@@ -183,11 +147,12 @@ namespace {
         gamma_paired[k] += alpha * resistance_inverse_[k];    // eq. 60: R^-1 F_lub
       }
     }
-    void redirected(const Vec &r,
-                    double beta) override    // eq. 58-59: R^-1 p_f = r_f + beta R^-1 p_f
+    // eq. 58-59: R^-1 p_f = R^-1 z_f + beta R^-1 p_f, R^-1 z_f = r_f with eq. 47's preconditioner
+    void redirected(const Vec &r, double beta) override
     {
+      const Vec &inverse_of_z = pairwise_ ? inverse_of_z_ : r;
       for (size_t k = 0; k < resistance_inverse_.size(); k++)
-        resistance_inverse_[k] = r[k] + beta * resistance_inverse_[k];
+        resistance_inverse_[k] = inverse_of_z[k] + beta * resistance_inverse_[k];
     }
 
    private:
@@ -197,15 +162,17 @@ namespace {
     const PairsOfSpheres &by_sphere_;
     const std::vector<char> &paired_;
     bool constrain_;
+    const PairwisePreconditioner *pairwise_;
     int n_;
-    Vec kappa_, lin_, ang_, out_v_, out_w_, gamma_, resistance_inverse_, neg_s_;
+    Vec kappa_, lin_, ang_, out_v_, out_w_, gamma_, resistance_inverse_, neg_s_, inverse_of_z_;
   };
 
 }    // namespace
 
 SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
                              const LubricationPairs &pairs, const LubricatedSolution &sol,
-                             bool constrain, const CgOptions &pcg)
+                             bool constrain, const CgOptions &pcg,
+                             LubricatedPreconditioner preconditioner)
 {
   const int n = mobility.particles();
   // particles with neighbours (on any rank) carry the F_lub unknowns
@@ -253,8 +220,19 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
     }
   });
 
-  const PairsOfSpheres by_sphere = pairs_of_spheres(n, pairs);
-  LubricatedSystem system(mobility, problem, pairs, by_sphere, paired, constrain);
+  const PairsOfSpheres by_sphere = pairs_of_spheres(n, pairs.first, pairs.second);
+  std::unique_ptr<PairwisePreconditioner> pairwise;
+  bool fallback = false;
+  if (preconditioner == LubricatedPreconditioner::Pairwise) {
+    if (pairs.fcm_excess.size() != pairs.size())
+      throw std::invalid_argument(
+          "the pairwise preconditioner needs the FCM pair excess of every pair");
+    pairwise = std::make_unique<PairwisePreconditioner>(mobility, problem.radius, pairs, by_sphere,
+                                                        constrain);
+    fallback = !mobility.agreed(pairwise->ready());
+    if (fallback) pairwise.reset();
+  }
+  LubricatedSystem system(mobility, problem, pairs, by_sphere, paired, constrain, pairwise.get());
   system.strain_scale = strain_scale;
 
   // warm start: psi_0 = previous gamma on the paired particles, F_0 = R psi_0, S_0 = previous S_tot
@@ -290,6 +268,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
   rep.iterations = cg.iterations;
   rep.residual = cg.residual;
   rep.converged = cg.converged;
+  rep.preconditioner_fallback = fallback;
 
   // velocities: eq. 60 with neighbours, eq. 61 without
   for (int i = 0; i < n; i++) {

@@ -9,8 +9,9 @@
      [R^-1 + M_Fg   -M_Sg] [F_lub]   [M_Fg F_tot        ]      F_tot = F - L_ge e          (eq. 41)
      [M_FE          -M_SE] [S_tot] = [M_FE F_tot + E_inf],     S = S_tot + L_eg gamma + L_ee e (eq. 42, 68)
 
-   solved by the preconditioned conjugate gradients of eq. 48-57 with P^-1 = diag(R, kappa) (eq. 47),
-   where R^-1 is never formed: R^-1 phi_f follows from the recursion of eq. 58-59. Each iteration costs one
+   solved by the preconditioned conjugate gradients of eq. 48-57 with P^-1 = diag(R, kappa) (eq. 47) or
+   the pairwise preconditioner (pairwise_preconditioner.h), where R^-1 is never formed: R^-1 phi_f
+   follows from the recursion of eq. 58-59. Each iteration costs one
    mobility apply and one product with R. Velocities: eq. 60 for the particles with neighbours, eq. 61
    for the others, both accumulated from the applies already made (no extra apply).
 
@@ -41,8 +42,15 @@ struct LubricationPairs {
   // separation, so the imposed flow acts on them as there, V_inf(x_held) - V_inf(x) for the first
   // sphere, then the second (LubricationModel::held_flow_shift). Empty: none held.
   std::vector<std::array<double, 6>> flow_shift;
+  // The far field's two-sphere part, R_2B(FCM) - R_self of each pair (lubrication_model.h), for the
+  // pairwise preconditioner; empty with eq. 47's.
+  std::vector<PairMatrix> fcm_excess;
   size_t size() const { return first.size(); }
 };
+
+// The PCG's preconditioner: eq. 47's diag(R, kappa), or the two-sphere resistances of the near pairs
+// (pairwise_preconditioner.h), which needs LubricationPairs::fcm_excess.
+enum class LubricatedPreconditioner { Lubrication, Pairwise };
 
 struct LubricatedSolution {
   double *stresslet;     // 5n out: the particle stresslets S (eq. 68)
@@ -52,11 +60,13 @@ struct LubricatedSolution {
 };
 
 // Solves the coupled system (collective over the mobility's communicator); with no pair on any rank it
-// is solve_mobility(). constrain_stresslets false drops
-// the S_tot unknowns (S_tot = 0).
-SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
-                             const LubricationPairs &pairs, const LubricatedSolution &solution,
-                             bool constrain_stresslets, const CgOptions &pcg);
+// is solve_mobility(). constrain_stresslets false drops the S_tot unknowns (S_tot = 0). A pairwise
+// preconditioner whose S is not positive definite falls back to eq. 47 (SolveReport says so).
+SolveReport
+solve_lubricated(FcmMobility &mobility, const MobilityProblem &problem,
+                 const LubricationPairs &pairs, const LubricatedSolution &solution,
+                 bool constrain_stresslets, const CgOptions &pcg,
+                 LubricatedPreconditioner preconditioner = LubricatedPreconditioner::Lubrication);
 
 }    // namespace fcm
 

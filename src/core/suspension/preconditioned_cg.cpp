@@ -20,7 +20,9 @@ double CgSystem::dot(const Vec &a, const Vec &b) const
   return s;
 }
 
-// eq. 48-57 in the notation of eq. 33: z = P^-1 r, p = z + beta p, alpha = (r, z) / (p, A p)
+// eq. 48-57 in the notation of eq. 33: z = P^-1 r, p = z + beta p, alpha = (r, z) / (p, A p); with a
+// flexible system beta = (r_k, z_k - z_k-1) / (r_k-1, z_k-1), which keeps the directions A-orthogonal
+// to the last one when P^-1 is not symmetric (Notay, SIAM J. Sci. Comput. 22, 2000: flexible CG)
 CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vector<double> &r,
                              const CgOptions &options)
 {
@@ -29,7 +31,8 @@ CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vect
   report.converged = system.agreed(report.residual <= options.tolerance);
   if (report.converged) return report;
 
-  std::vector<double> z(r.size()), ap(r.size());
+  const bool flexible = system.flexible();
+  std::vector<double> z(r.size()), ap(r.size()), z_old;
   system.precondition(r, z);
   std::vector<double> p = z;
   system.redirected(r, 0.0);
@@ -46,9 +49,11 @@ CgReport conjugate_gradients(CgSystem &system, std::vector<double> &x, std::vect
     report.residual = system.residual_norm(r);
     report.converged = system.agreed(report.residual <= options.tolerance);
     if (report.converged) return report;
+    if (flexible) z_old = z;
     system.precondition(r, z);    // eq. 54
     const double rz_next = system.dot(r, z);
-    const double beta = rz_next / rz;    // eq. 55
+    // eq. 55, or its flexible form (Notay 2000) for a preconditioner that is not symmetric
+    const double beta = flexible ? (rz_next - system.dot(r, z_old)) / rz : rz_next / rz;
     rz = rz_next;
     for (std::size_t k = 0; k < p.size(); k++) p[k] = z[k] + beta * p[k];    // eq. 56
     system.redirected(r, beta);

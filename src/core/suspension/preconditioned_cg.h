@@ -39,6 +39,8 @@ class CgSystem {
   // The convergence decision that every rank takes (a system whose vectors are replicated over ranks
   // returns one rank's, so that round-off differences cannot split the ranks around a collective apply)
   virtual bool agreed(bool converged) const { return converged; }
+  // true: the preconditioner is not symmetric (or changes), and beta takes the flexible form
+  virtual bool flexible() const { return false; }
   // x += alpha p has just been made (p the direction last applied)
   virtual void stepped(double alpha) { (void) alpha; }
   // the direction has become p = z + beta p for the residual r (beta = 0: the first direction)

@@ -29,6 +29,8 @@ struct SolveReport {
   double residual = 0.0;    // final relative RMS residual
   bool converged = true;
   double strain_scale = 0.0;    // the scale the residual is relative to
+  // the pairwise preconditioner's S was not positive definite, and eq. 47's was used instead
+  bool preconditioner_fallback = false;
 };
 
 struct MobilityProblem {

@@ -63,7 +63,8 @@ void SuspensionSolver::reset_times()
 
 size_t SuspensionSolver::memory_bytes() const
 {
-  const size_t blocks = share_.correction.capacity() * sizeof(PairMatrix) +
+  const size_t blocks =
+      (share_.correction.capacity() + share_.fcm_excess.capacity()) * sizeof(PairMatrix) +
       share_.flow_shift.capacity() * sizeof(share_.flow_shift[0]) +
       (share_.first.capacity() + share_.second.capacity()) * sizeof(int);
   const size_t vectors = (solution_.velocity.capacity() + solution_.angular_velocity.capacity() +
@@ -162,6 +163,10 @@ void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow
   // headroom, so that a pair count that creeps up does not reallocate (and fault in) the blocks each step
   if (share_.correction.capacity() < count) share_.correction.reserve(count + count / 4);
   share_.correction.resize(count);
+  const bool pairwise = options_.preconditioner == LubricatedPreconditioner::Pairwise;
+  if (pairwise && share_.fcm_excess.capacity() < count)
+    share_.fcm_excess.reserve(count + count / 4);
+  share_.fcm_excess.resize(pairwise ? count : 0);
   share_.flow_shift.clear();
   const double mu = options_.mobility.viscosity;
   const auto &grad = flow.gradient();
@@ -169,6 +174,7 @@ void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow
     const double a1 = s.radius[pairs.first[p]], a2 = s.radius[pairs.second[p]];
     const double *r = pairs.separation.data() + 3 * p;
     share_.correction[p - begin] = lubrication_->correction(a1, a2, r, mu);
+    if (pairwise) share_.fcm_excess[p - begin] = lubrication_->fcm_pair_excess(a1, a2, r, mu);
     const auto shift = lubrication_->held_flow_shift(a1, a2, r, grad.data());
     if (std::all_of(shift.begin(), shift.end(), [](double v) {
           return v == 0.0;
@@ -210,6 +216,7 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   }
 
   share_.first.clear(), share_.second.clear(), share_.correction.clear(), share_.flow_shift.clear();
+  share_.fcm_excess.clear();
   if (plan_.lubrication) {
     const double t0 = MPI_Wtime();
     build_blocks(s, flow, pairs);
@@ -224,7 +231,7 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   out.report =
       solve_lubricated(mobility_, problem, share_,
                        {out.stresslet.data(), dipole.data(), velocity.data(), omega.data()},
-                       plan_.stresslets, options_.pcg);
+                       plan_.stresslets, options_.pcg, options_.preconditioner);
 
   double omega_inf[3];
   flow.rotation_rate(omega_inf);

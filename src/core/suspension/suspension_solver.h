@@ -55,6 +55,7 @@ struct SuspensionOptions {
   CgOptions pcg;
   bool stresslets = true;                // the user's stresslet yes|no (solve_plan.h)
   bool extrapolate_warm_start = true;    // start from 2 x_(n-1) - x_(n-2) where both exist
+  LubricatedPreconditioner preconditioner = LubricatedPreconditioner::Pairwise;
 };
 
 struct SuspensionSolution {

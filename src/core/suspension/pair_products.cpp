@@ -1,0 +1,55 @@
+#include "pair_products.h"
+
+#include <algorithm>
+
+namespace fcm {
+
+PairsOfSpheres pairs_of_spheres(int n, const std::vector<int> &first,
+                                const std::vector<int> &second)
+{
+  PairsOfSpheres out;
+  out.start.assign(n + 1, 0);
+  for (size_t p = 0; p < first.size(); p++) out.start[first[p] + 1]++, out.start[second[p] + 1]++;
+  for (int i = 0; i < n; i++) out.start[i + 1] += out.start[i];
+  out.pair.resize(out.start[n]), out.side.resize(out.start[n]);
+  std::vector<int> next(out.start.begin(), out.start.end() - 1);
+  for (size_t p = 0; p < first.size(); p++)
+    for (int a = 0; a < 2; a++) {
+      const int e = next[a == 0 ? first[p] : second[p]]++;
+      out.pair[e] = static_cast<int>(p), out.side[e] = static_cast<char>(a);
+    }
+  return out;
+}
+
+void pair_product(const FcmMobility &mobility, const std::vector<int> &first,
+                  const std::vector<int> &second, const PairsOfSpheres &by_sphere,
+                  const std::vector<PairMatrix> &blocks, int entries, const double *x, double *y)
+{
+  const int n = mobility.particles();
+  const int m = 2 * entries;
+  // a pair's entries: sphere q / entries, row or column 11 (q / entries) + q % entries of its block
+  auto block_index = [entries](int q) {
+    return 11 * (q / entries) + q % entries;
+  };
+#pragma omp parallel for num_threads(mobility.options().threads) schedule(dynamic, 64)
+  for (int i = 0; i < n; i++) {
+    double out[11] = {};
+    for (int e = by_sphere.start[i]; e < by_sphere.start[i + 1]; e++) {
+      const int p = by_sphere.pair[e], a = by_sphere.side[e];
+      const int sphere[2] = {first[p], second[p]};
+      double in[22];
+      for (int q = 0; q < m; q++) in[q] = x[generalized_index(n, sphere[q / entries], q % entries)];
+      const PairMatrix &b = blocks[p];
+      for (int r = 0; r < entries; r++) {
+        double row = 0.0;
+        for (int q = 0; q < m; q++) row += b(11 * a + r, block_index(q)) * in[q];
+        out[r] += row;
+      }
+    }
+    for (int r = 0; r < entries; r++) y[generalized_index(n, i, r)] = out[r];
+  }
+  if (mobility.ranks() > 1)
+    MPI_Allreduce(MPI_IN_PLACE, y, entries * n, MPI_DOUBLE, MPI_SUM, mobility.comm());
+}
+
+}    // namespace fcm

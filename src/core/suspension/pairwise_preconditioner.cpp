@@ -1,0 +1,157 @@
+#include "pairwise_preconditioner.h"
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fcm {
+
+struct PairwisePreconditioner::Factor {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+};
+
+namespace {
+
+  // Every rank's values of a per-pair array (count per pair), in global pair order: the ranks' shares
+  // are contiguous in rank order. offset: where this rank's share starts.
+  template <class T>
+  std::vector<T> gather_pairs(const FcmMobility &mobility, const std::vector<T> &mine, int count,
+                              MPI_Datatype type, size_t &offset)
+  {
+    offset = 0;
+    if (mobility.ranks() == 1) return mine;
+    const int ranks = mobility.ranks();
+    std::vector<int> counts(ranks), offsets(ranks, 0);
+    const int pairs = static_cast<int>(mine.size()) / count;
+    MPI_Allgather(&pairs, 1, MPI_INT, counts.data(), 1, MPI_INT, mobility.comm());
+    int me;
+    MPI_Comm_rank(mobility.comm(), &me);
+    for (int k = 1; k < ranks; k++) offsets[k] = offsets[k - 1] + counts[k - 1];
+    offset = offsets[me];
+    const int total = offsets[ranks - 1] + counts[ranks - 1];
+    for (int k = 0; k < ranks; k++) counts[k] *= count, offsets[k] *= count;
+    std::vector<T> all(size_t(total) * count);
+    MPI_Allgatherv(mine.data(), pairs * count, type, all.data(), counts.data(), offsets.data(),
+                   type, mobility.comm());
+    return all;
+  }
+
+  // the largest entry of a pair's lubrication velocity-force block
+  double lubrication_strength(const PairMatrix &correction)
+  {
+    double big = 0.0;
+    for (int r = 0; r < 12; r++)
+      for (int c = 0; c < 12; c++)
+        big = std::max(big, std::abs(correction(11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6)));
+    return big;
+  }
+
+}    // namespace
+
+PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, const double *radius,
+                                               const LubricationPairs &pairs,
+                                               const PairsOfSpheres &by_sphere, bool constrain) :
+    mobility_(mobility),
+    pairs_(pairs), by_sphere_(by_sphere), constrain_(constrain), n_(mobility.particles()),
+    self_(11 * size_t(n_)), factor_(std::make_unique<Factor>()), pair_part_(11 * size_t(n_))
+{
+  const double mu = mobility.options().viscosity;
+  for (int i = 0; i < n_; i++) {
+    const double a = radius[i];
+    for (int k = 0; k < 11; k++)
+      self_[generalized_index(n_, i, k)] = k < 3 ? 6.0 * M_PI * mu * a
+          : k < 6                                ? 8.0 * M_PI * mu * a * a * a
+                                                 : dilute_strain_resistance(mu, a);
+  }
+
+  // the strong pairs: a lubrication entry of at least STRONG_PAIR times the first sphere's Stokes drag
+  const size_t mine = pairs.size();
+  std::vector<int> ends(2 * mine);
+  std::vector<double> strength(mine);
+  for (size_t p = 0; p < mine; p++) {
+    ends[2 * p] = pairs.first[p], ends[2 * p + 1] = pairs.second[p];
+    strength[p] = lubrication_strength(pairs.correction[p]);
+  }
+  size_t offset;
+  const std::vector<int> all_ends = gather_pairs(mobility, ends, 2, MPI_INT, offset);
+  const std::vector<double> all_strength = gather_pairs(mobility, strength, 1, MPI_DOUBLE, offset);
+  const size_t total = all_strength.size();
+  std::vector<char> strong(total);
+  std::vector<int> count(n_, 0);
+  for (size_t p = 0; p < total; p++) {
+    strong[p] = all_strength[p] >= STRONG_PAIR * self_[6 * all_ends[2 * p]];
+    if (strong[p]) count[all_ends[2 * p]]++, count[all_ends[2 * p + 1]]++;
+  }
+  // C = J [R_self + sum_p w_p (R_2B(FCM) - R_self)_p], w_p = 1 / (the most strong pairs either sphere
+  // has): R_self >= sum_p w_p R_self,p, so C >= J sum_p w_p R_2B,p(FCM) > 0
+  weighted_excess_.assign(mine, PairMatrix::Zero());
+  std::vector<double> blocks(144 * mine, 0.0);
+  for (size_t p = 0; p < mine; p++) {
+    if (!strong[offset + p]) continue;
+    const double w = 1.0 / std::max(count[pairs.first[p]], count[pairs.second[p]]);
+    weighted_excess_[p] = w * pairs.fcm_excess[p];
+    for (int r = 0; r < 12; r++)
+      for (int c = 0; c < 12; c++) {
+        const int br = 11 * (r / 6) + r % 6, bc = 11 * (c / 6) + c % 6;
+        blocks[144 * p + 12 * r + c] = pairs.correction[p](br, bc) + weighted_excess_[p](br, bc);
+      }
+  }
+  const std::vector<double> all_blocks = gather_pairs(mobility, blocks, 144, MPI_DOUBLE, offset);
+
+  // S = R_strong + E C E^T
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(6 * size_t(n_) + 78 * total);
+  for (int q = 0; q < 6 * n_; q++) entries.emplace_back(q, q, self_[q]);
+  for (size_t p = 0; p < total; p++) {
+    if (!strong[p]) continue;
+    const int sphere[2] = {all_ends[2 * p], all_ends[2 * p + 1]};
+    for (int r = 0; r < 12; r++)
+      for (int c = 0; c < 12; c++) {
+        const int row = 6 * sphere[r / 6] + r % 6, col = 6 * sphere[c / 6] + c % 6;
+        if (row >= col) entries.emplace_back(row, col, all_blocks[144 * p + 12 * r + c]);
+      }
+  }
+  Eigen::SparseMatrix<double> s(6 * n_, 6 * n_);
+  s.setFromTriplets(entries.begin(), entries.end());
+  factor_->ldlt.compute(s);
+  ready_ = factor_->ldlt.info() == Eigen::Success;
+  const Eigen::VectorXd &d = factor_->ldlt.vectorD();
+  for (Eigen::Index q = 0; q < d.size() && ready_; q++) ready_ = d[q] > 0.0;
+}
+
+PairwisePreconditioner::~PairwisePreconditioner() = default;
+
+void PairwisePreconditioner::apply_far(const std::vector<double> &x, std::vector<double> &y) const
+{
+  const int entries = constrain_ ? 11 : 6;
+  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, weighted_excess_, entries,
+               x.data(), pair_part_.data());
+  const size_t nf = 6 * size_t(n_), total = constrain_ ? 11 * size_t(n_) : nf;
+  for (size_t k = 0; k < nf; k++) y[k] = self_[k] * x[k] + pair_part_[k];
+  for (size_t k = nf; k < total; k++) y[k] = self_[k] * x[k] - pair_part_[k];    // J
+  std::fill(y.begin() + total, y.end(), 0.0);
+}
+
+void PairwisePreconditioner::apply(const std::vector<double> &r, std::vector<double> &z,
+                                   std::vector<double> &w) const
+{
+  const size_t nf = 6 * size_t(n_);
+  apply_far(r, z);    // z = C r, then less C E^T w
+  const Eigen::Map<const Eigen::VectorXd> y(z.data(), static_cast<Eigen::Index>(nf));
+  Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(nf)) = factor_->ldlt.solve(y);
+  // z_f = y_f - E C E^T w = R w (S = R + E C E^T)
+  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, pairs_.correction, 6, w.data(),
+               z.data());
+  if (!constrain_) return;
+  // z_s = y_s - (C E^T w)_s: the pair part only, C's self part has no force-strain entries
+  std::vector<double> &wide = pair_part_;
+  std::copy(w.begin(), w.begin() + nf, wide.begin());
+  std::fill(wide.begin() + nf, wide.end(), 0.0);
+  std::vector<double> coupling(11 * size_t(n_));
+  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, weighted_excess_, 11,
+               wide.data(), coupling.data());
+  for (size_t k = nf; k < 11 * nf / 6; k++) z[k] += coupling[k];    // - J (pair part)
+}
+
+}    // namespace fcm

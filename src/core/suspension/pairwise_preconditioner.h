@@ -1,0 +1,79 @@
+/* A preconditioner for the coupled lubricated PCG (eq. 43) from the two-sphere resistances of the
+   strongly lubricated pairs, as Stokesian dynamics builds its near field from pairwise resistances.
+
+   Eq. 43's matrix is A = M~ + E^T R^-1 E: M~ the FCM mobility with the dipoles negated (SPD), R the
+   velocity-force blocks of the lubrication corrections, E the restriction to the paired spheres'
+   forces. Eq. 47 preconditions with diag(R, kappa), which leaves out the self mobility next to R^-1 and
+   the far field's coupling of near spheres, so that its iterations grow as gaps close. Here M~^-1 is
+   taken pairwise over the strong pairs (a lubrication entry of at least STRONG_PAIR x 6 pi mu a):
+
+     C = J [R_self + sum_p w_p (R_2B,p(FCM) - R_self,p)],     w_p = 1 / max(n_i, n_j),
+
+   J negating the stresslet rows (as M~ negates S), R_2B(FCM) the FCM two-sphere resistance of eq. 45
+   (lubrication_model.h), n_i the strong pairs of sphere i. Unweighted, the pairwise sum is indefinite
+   in dense clusters (each pair lowers the collective resistance, by about a third at contact); with the
+   weights R_self >= sum_p w_p R_self,p, so C >= J sum_p w_p R_2B,p(FCM) is positive definite. Then
+
+     P^-1 = C - C E^T S^-1 E C,   S = R_strong + E C E^T    (Woodbury: (C^-1 + E^T R^-1 E)^-1 with R_strong)
+
+   with S sparse, symmetric positive definite and factorised once per solve (sparse LDL^T, AMD order).
+   R^-1 is never formed: with w = S^-1 E C r, the force part of z is R w (the full R), so R^-1 z_f = w in
+   the recursion of eq. 58-59. The weak pairs' R^L is left out of S only, to keep its factor sparse (the
+   pairs within the cutoff percolate at phi 0.4: the factor of all of them costs some 40 applies at
+   N = 1458); z_f = R w instead of y_f - E C E^T w makes P^-1 slightly unsymmetric, and the PCG takes its
+   flexible form. For an isolated pair P^-1 = A^-1 up to the fit and the periodic images.
+
+   Every rank gathers the strong pairs' blocks and factorises the same S, so the preconditioner does not
+   depend on the rank count beyond the pair sums' round-off. */
+
+#ifndef FCM_PAIRWISE_PRECONDITIONER_H
+#define FCM_PAIRWISE_PRECONDITIONER_H
+
+#include "lubrication_solver.h"
+#include "pair_products.h"
+
+#include <memory>
+#include <vector>
+
+namespace fcm {
+
+class PairwisePreconditioner {
+ public:
+  // pairs whose largest lubrication velocity-force entry is at least this times 6 pi mu a_first: at
+  // phi 0.4 (N 1458, tol 1e-4) 0.5, 1, 2, 4 gave 18, 18, 18, 21 iterations, S's factor 2.7, 1.7, 1,
+  // 0.6 million entries
+  static constexpr double STRONG_PAIR = 2.0;
+
+  // pairs: this rank's share with its corrections and FCM pair excesses (both needed); radius: n.
+  // constrain false: no stresslet unknowns (their part of r and z is zero). Collective.
+  PairwisePreconditioner(const FcmMobility &mobility, const double *radius,
+                         const LubricationPairs &pairs, const PairsOfSpheres &by_sphere,
+                         bool constrain);
+  ~PairwisePreconditioner();
+
+  // False where S could not be factorised as positive definite: apply() must not be used.
+  bool ready() const { return ready_; }
+
+  // z = P^-1 r and w = R^-1 z_f (6n), generalized vectors (pair_products.h); r's forces are zero on
+  // the spheres without pairs. Collective.
+  void apply(const std::vector<double> &r, std::vector<double> &z, std::vector<double> &w) const;
+
+ private:
+  struct Factor;
+  const FcmMobility &mobility_;
+  const LubricationPairs &pairs_;
+  const PairsOfSpheres &by_sphere_;
+  bool constrain_, ready_ = false;
+  int n_;
+  std::vector<double> self_;    // C's self part, 11 per sphere in the generalized layout
+  std::unique_ptr<Factor> factor_;
+  std::vector<PairMatrix> weighted_excess_;    // w_p (R_2B(FCM) - R_self)_p of this rank's pairs
+  mutable std::vector<double> pair_part_;
+
+  // y = C x (x, y generalized vectors)
+  void apply_far(const std::vector<double> &x, std::vector<double> &y) const;
+};
+
+}    // namespace fcm
+
+#endif
