@@ -54,7 +54,8 @@ PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, cons
                                                const PairsOfSpheres &by_sphere, bool constrain) :
     mobility_(mobility),
     pairs_(pairs), by_sphere_(by_sphere), constrain_(constrain), n_(mobility.particles()),
-    self_(11 * size_t(n_)), factor_(std::make_unique<Factor>()), pair_part_(11 * size_t(n_))
+    self_(11 * size_t(n_)), factor_(std::make_unique<Factor>()), pair_part_(11 * size_t(n_)),
+    coupling_(11 * size_t(n_))
 {
   const double mu = mobility.options().viscosity;
   for (int i = 0; i < n_; i++) {
@@ -85,19 +86,21 @@ PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, cons
   }
   // C = J [R_self + sum_p w_p (R_2B(FCM) - R_self)_p], w_p = 1 / (the most strong pairs either sphere
   // has): R_self >= sum_p w_p R_self,p, so C >= J sum_p w_p R_2B,p(FCM) > 0
-  weighted_excess_.assign(mine, PairMatrix::Zero());
   std::vector<double> blocks(144 * mine, 0.0);
   for (size_t p = 0; p < mine; p++) {
     if (!strong[offset + p]) continue;
     const double w = 1.0 / std::max(count[pairs.first[p]], count[pairs.second[p]]);
-    weighted_excess_[p] = w * pairs.fcm_excess[p];
+    strong_first_.push_back(pairs.first[p]), strong_second_.push_back(pairs.second[p]);
+    weighted_excess_.push_back(w * pairs.fcm_excess[p]);
     for (int r = 0; r < 12; r++)
       for (int c = 0; c < 12; c++) {
         const int br = 11 * (r / 6) + r % 6, bc = 11 * (c / 6) + c % 6;
-        blocks[144 * p + 12 * r + c] = pairs.correction[p](br, bc) + weighted_excess_[p](br, bc);
+        blocks[144 * p + 12 * r + c] =
+            pairs.correction[p](br, bc) + weighted_excess_.back()(br, bc);
       }
   }
   const std::vector<double> all_blocks = gather_pairs(mobility, blocks, 144, MPI_DOUBLE, offset);
+  strong_by_sphere_ = pairs_of_spheres(n_, strong_first_, strong_second_);
 
   // S = R_strong + E C E^T
   std::vector<Eigen::Triplet<double>> entries;
@@ -125,8 +128,8 @@ PairwisePreconditioner::~PairwisePreconditioner() = default;
 void PairwisePreconditioner::apply_far(const std::vector<double> &x, std::vector<double> &y) const
 {
   const int entries = constrain_ ? 11 : 6;
-  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, weighted_excess_, entries,
-               x.data(), pair_part_.data());
+  pair_product(mobility_, strong_first_, strong_second_, strong_by_sphere_, weighted_excess_,
+               entries, x.data(), pair_part_.data());
   const size_t nf = 6 * size_t(n_), total = constrain_ ? 11 * size_t(n_) : nf;
   for (size_t k = 0; k < nf; k++) y[k] = self_[k] * x[k] + pair_part_[k];
   for (size_t k = nf; k < total; k++) y[k] = self_[k] * x[k] - pair_part_[k];    // J
@@ -148,8 +151,8 @@ void PairwisePreconditioner::apply(const std::vector<double> &r, std::vector<dou
   std::vector<double> &wide = pair_part_;
   std::copy(w.begin(), w.begin() + nf, wide.begin());
   std::fill(wide.begin() + nf, wide.end(), 0.0);
-  std::vector<double> coupling(11 * size_t(n_));
-  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, weighted_excess_, 11,
+  std::vector<double> &coupling = coupling_;
+  pair_product(mobility_, strong_first_, strong_second_, strong_by_sphere_, weighted_excess_, 11,
                wide.data(), coupling.data());
   for (size_t k = nf; k < 11 * nf / 6; k++) z[k] += coupling[k];    // - J (pair part)
 }

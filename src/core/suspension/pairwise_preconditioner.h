@@ -67,8 +67,11 @@ class PairwisePreconditioner {
   int n_;
   std::vector<double> self_;    // C's self part, 11 per sphere in the generalized layout
   std::unique_ptr<Factor> factor_;
-  std::vector<PairMatrix> weighted_excess_;    // w_p (R_2B(FCM) - R_self)_p of this rank's pairs
-  mutable std::vector<double> pair_part_;
+  // this rank's strong pairs, with w_p (R_2B(FCM) - R_self)_p
+  std::vector<int> strong_first_, strong_second_;
+  std::vector<PairMatrix> weighted_excess_;
+  PairsOfSpheres strong_by_sphere_;
+  mutable std::vector<double> pair_part_, coupling_;
 
   // y = C x (x, y generalized vectors)
   void apply_far(const std::vector<double> &x, std::vector<double> &y) const;
