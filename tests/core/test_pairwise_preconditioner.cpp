@@ -94,7 +94,8 @@ TEST(PairwisePreconditioner, IsTheDenseFormulaOfItsHeader)
   fcm::FcmMobility m(MPI_COMM_SELF, options(32, 32, 32, 5.0));
   m.set_configuration(c.box, n, c.x.data(), c.radius.data());
   const fcm::PairsOfSpheres by_sphere = fcm::pairs_of_spheres(n, c.pairs.first, c.pairs.second);
-  const fcm::PairwisePreconditioner pre(m, c.radius.data(), c.pairs, by_sphere, true);
+  const std::vector<double> resistance = fcm::motion_blocks(c.pairs.correction);
+  const fcm::PairwisePreconditioner pre(m, c.radius.data(), c.pairs, by_sphere, resistance, true);
   ASSERT_TRUE(pre.ready());
 
   // the weights and the strong pairs, as the header defines them

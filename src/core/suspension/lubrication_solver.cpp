@@ -46,11 +46,12 @@ namespace {
            });
   }
 
-  // y = R x (6n each), R the velocity-force blocks of the pair corrections
+  // y = R x (6n each), R the velocity-force blocks of the pair corrections (compacted: motion_blocks)
   void apply_resistance(const FcmMobility &mobility, const LubricationPairs &pairs,
-                        const PairsOfSpheres &by_sphere, const double *x, double *y)
+                        const PairsOfSpheres &by_sphere, const std::vector<double> &resistance,
+                        const double *x, double *y)
   {
-    pair_product(mobility, pairs.first, pairs.second, by_sphere, pairs.correction, 6, x, y);
+    motion_product(mobility, pairs.first, pairs.second, by_sphere, resistance, x, y);
   }
 
   /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
@@ -62,14 +63,14 @@ namespace {
    public:
     LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,
                      const LubricationPairs &pairs, const PairsOfSpheres &by_sphere,
-                     const std::vector<char> &paired, bool constrain,
-                     const PairwisePreconditioner *pairwise) :
+                     const std::vector<double> &resistance, const std::vector<char> &paired,
+                     bool constrain, const PairwisePreconditioner *pairwise) :
         mobility_(mobility),
-        problem_(problem), pairs_(pairs), by_sphere_(by_sphere), paired_(paired),
-        constrain_(constrain), pairwise_(pairwise), n_(mobility.particles()), kappa_(n_),
-        lin_(3 * size_t(n_)), ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)), out_w_(3 * size_t(n_)),
-        gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0), neg_s_(5 * size_t(n_)),
-        inverse_of_z_(pairwise ? 6 * size_t(n_) : 0)
+        problem_(problem), pairs_(pairs), by_sphere_(by_sphere), resistance_(resistance),
+        paired_(paired), constrain_(constrain), pairwise_(pairwise), n_(mobility.particles()),
+        kappa_(n_), lin_(3 * size_t(n_)), ang_(3 * size_t(n_)), out_v_(3 * size_t(n_)),
+        out_w_(3 * size_t(n_)), gamma_(6 * size_t(n_)), resistance_inverse_(6 * size_t(n_), 0.0),
+        neg_s_(5 * size_t(n_)), inverse_of_z_(pairwise ? 6 * size_t(n_) : 0)
     {
       const double mu = mobility.options().viscosity;
       for (int i = 0; i < n_; i++) kappa_[i] = dilute_strain_resistance(mu, problem.radius[i]);
@@ -113,7 +114,7 @@ namespace {
         return;
       }
       const size_t nf = 6 * size_t(n_);
-      apply_resistance(mobility_, pairs_, by_sphere_, r.data(), z.data());
+      apply_resistance(mobility_, pairs_, by_sphere_, resistance_, r.data(), z.data());
       for (int i = 0; i < n_; i++)
         for (int c = 0; c < 5; c++) z[nf + 5 * i + c] = kappa_[i] * r[nf + 5 * i + c];
     }
@@ -160,6 +161,7 @@ namespace {
     const MobilityProblem &problem_;
     const LubricationPairs &pairs_;
     const PairsOfSpheres &by_sphere_;
+    const std::vector<double> &resistance_;
     const std::vector<char> &paired_;
     bool constrain_;
     const PairwisePreconditioner *pairwise_;
@@ -221,6 +223,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
   });
 
   const PairsOfSpheres by_sphere = pairs_of_spheres(n, pairs.first, pairs.second);
+  const std::vector<double> resistance = motion_blocks(pairs.correction);
   std::unique_ptr<PairwisePreconditioner> pairwise;
   bool fallback = false;
   if (preconditioner == LubricatedPreconditioner::Pairwise) {
@@ -228,11 +231,12 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
       throw std::invalid_argument(
           "the pairwise preconditioner needs the FCM pair excess of every pair");
     pairwise = std::make_unique<PairwisePreconditioner>(mobility, problem.radius, pairs, by_sphere,
-                                                        constrain);
+                                                        resistance, constrain);
     fallback = !mobility.agreed(pairwise->ready());
     if (fallback) pairwise.reset();
   }
-  LubricatedSystem system(mobility, problem, pairs, by_sphere, paired, constrain, pairwise.get());
+  LubricatedSystem system(mobility, problem, pairs, by_sphere, resistance, paired, constrain,
+                          pairwise.get());
   system.strain_scale = strain_scale;
 
   // warm start: psi_0 = previous gamma on the paired particles, F_0 = R psi_0, S_0 = previous S_tot
@@ -243,7 +247,7 @@ SolveReport solve_lubricated(FcmMobility &mobility, const MobilityProblem &probl
                    psi0[6 * i + 3 + c] = sol.angular_velocity[3 * i + c];
   system.restrict_to_pairs(psi0.data());
   Vec f0(nf);
-  apply_resistance(mobility, pairs, by_sphere, psi0.data(), f0.data());
+  apply_resistance(mobility, pairs, by_sphere, resistance, psi0.data(), f0.data());
   if (!constrain) std::fill(sol.fcm_dipole, sol.fcm_dipole + 5 * n, 0.0);
   std::copy(f0.begin(), f0.end(), x.begin());
   std::copy(sol.fcm_dipole, sol.fcm_dipole + ns, x.begin() + nf);

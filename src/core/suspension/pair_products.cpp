@@ -52,4 +52,38 @@ void pair_product(const FcmMobility &mobility, const std::vector<int> &first,
     MPI_Allreduce(MPI_IN_PLACE, y, entries * n, MPI_DOUBLE, MPI_SUM, mobility.comm());
 }
 
+std::vector<double> motion_blocks(const std::vector<PairMatrix> &blocks)
+{
+  std::vector<double> motion(144 * blocks.size());
+  for (size_t p = 0; p < blocks.size(); p++)
+    for (int r = 0; r < 12; r++)
+      for (int c = 0; c < 12; c++)
+        motion[144 * p + 12 * r + c] = blocks[p](11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6);
+  return motion;
+}
+
+void motion_product(const FcmMobility &mobility, const std::vector<int> &first,
+                    const std::vector<int> &second, const PairsOfSpheres &by_sphere,
+                    const std::vector<double> &motion, const double *x, double *y)
+{
+  const int n = mobility.particles();
+#pragma omp parallel for num_threads(mobility.options().threads) schedule(dynamic, 64)
+  for (int i = 0; i < n; i++) {
+    double out[6] = {};
+    for (int e = by_sphere.start[i]; e < by_sphere.start[i + 1]; e++) {
+      const int p = by_sphere.pair[e], a = by_sphere.side[e];
+      const double *x1 = x + 6 * size_t(first[p]), *x2 = x + 6 * size_t(second[p]);
+      const double *rows = motion.data() + 144 * size_t(p) + 72 * a;
+      for (int r = 0; r < 6; r++) {
+        double row = 0.0;
+        for (int q = 0; q < 6; q++) row += rows[12 * r + q] * x1[q] + rows[12 * r + 6 + q] * x2[q];
+        out[r] += row;
+      }
+    }
+    std::copy(out, out + 6, y + 6 * size_t(i));
+  }
+  if (mobility.ranks() > 1)
+    MPI_Allreduce(MPI_IN_PLACE, y, 6 * n, MPI_DOUBLE, MPI_SUM, mobility.comm());
+}
+
 }    // namespace fcm

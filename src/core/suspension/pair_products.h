@@ -39,6 +39,16 @@ void pair_product(const FcmMobility &mobility, const std::vector<int> &first,
                   const std::vector<int> &second, const PairsOfSpheres &by_sphere,
                   const std::vector<PairMatrix> &blocks, int entries, const double *x, double *y);
 
+// The velocity-force (motion) blocks of pair blocks, compacted: 144 entries per pair, row-major over
+// (V1, Omega1, V2, Omega2). The R products of every PCG iteration stream the blocks from memory, and the
+// compact copy is a third of the 22 x 22 blocks (3.5x faster products at N 1458, 6300 pairs).
+std::vector<double> motion_blocks(const std::vector<PairMatrix> &blocks);
+
+// y = sum_p E_p^T B_p E_p x with the compact motion blocks (6n each), as pair_product(..., 6, ...).
+void motion_product(const FcmMobility &mobility, const std::vector<int> &first,
+                    const std::vector<int> &second, const PairsOfSpheres &by_sphere,
+                    const std::vector<double> &motion, const double *x, double *y);
+
 }    // namespace fcm
 
 #endif

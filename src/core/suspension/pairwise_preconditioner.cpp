@@ -51,11 +51,13 @@ namespace {
 
 PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, const double *radius,
                                                const LubricationPairs &pairs,
-                                               const PairsOfSpheres &by_sphere, bool constrain) :
+                                               const PairsOfSpheres &by_sphere,
+                                               const std::vector<double> &resistance,
+                                               bool constrain) :
     mobility_(mobility),
-    pairs_(pairs), by_sphere_(by_sphere), constrain_(constrain), n_(mobility.particles()),
-    self_(11 * size_t(n_)), factor_(std::make_unique<Factor>()), pair_part_(11 * size_t(n_)),
-    coupling_(11 * size_t(n_))
+    pairs_(pairs), by_sphere_(by_sphere), resistance_(resistance), constrain_(constrain),
+    n_(mobility.particles()), self_(11 * size_t(n_)), factor_(std::make_unique<Factor>()),
+    pair_part_(11 * size_t(n_)), coupling_(11 * size_t(n_))
 {
   const double mu = mobility.options().viscosity;
   for (int i = 0; i < n_; i++) {
@@ -144,8 +146,8 @@ void PairwisePreconditioner::apply(const std::vector<double> &r, std::vector<dou
   const Eigen::Map<const Eigen::VectorXd> y(z.data(), static_cast<Eigen::Index>(nf));
   Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(nf)) = factor_->ldlt.solve(y);
   // z_f = y_f - E C E^T w = R w (S = R + E C E^T)
-  pair_product(mobility_, pairs_.first, pairs_.second, by_sphere_, pairs_.correction, 6, w.data(),
-               z.data());
+  motion_product(mobility_, pairs_.first, pairs_.second, by_sphere_, resistance_, w.data(),
+                 z.data());
   if (!constrain_) return;
   // z_s = y_s - (C E^T w)_s: the pair part only, C's self part has no force-strain entries
   std::vector<double> &wide = pair_part_;

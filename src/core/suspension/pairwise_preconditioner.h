@@ -44,11 +44,12 @@ class PairwisePreconditioner {
   // 0.6 million entries
   static constexpr double STRONG_PAIR = 2.0;
 
-  // pairs: this rank's share with its corrections and FCM pair excesses (both needed); radius: n.
+  // pairs: this rank's share with its corrections and FCM pair excesses (both needed), resistance
+  // their corrections' motion blocks (motion_blocks); radius: n.
   // constrain false: no stresslet unknowns (their part of r and z is zero). Collective.
   PairwisePreconditioner(const FcmMobility &mobility, const double *radius,
                          const LubricationPairs &pairs, const PairsOfSpheres &by_sphere,
-                         bool constrain);
+                         const std::vector<double> &resistance, bool constrain);
   ~PairwisePreconditioner();
 
   // False where S could not be factorised as positive definite: apply() must not be used.
@@ -63,6 +64,7 @@ class PairwisePreconditioner {
   const FcmMobility &mobility_;
   const LubricationPairs &pairs_;
   const PairsOfSpheres &by_sphere_;
+  const std::vector<double> &resistance_;
   bool constrain_, ready_ = false;
   int n_;
   std::vector<double> self_;    // C's self part, 11 per sphere in the generalized layout
