@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Cost of a step in the developed sheared suspensions (issue 12 item 4): 12 steps from each committed
+# state (phi 0.3: N 4337, a 0.16, 128^3; phi 0.4: N 1458, a 0.2532, 96^3) at tol 1e-3 and 1e-4, with
+# each preconditioner, on one core (1 rank x 1 thread) and two (1 x 2, 2 x 1). Writes the logs and
+# doc/bench/developed.txt: PCG iterations and seconds a step over the last 10 steps (the first two warm
+# the PCG's start up: a data file holds no previous solves), and the FFT pair (forward + inverse) of an
+# apply in the same run, from fix fcm's timing line. Run it on a quiet machine.
+#   bench/sheared/developed.sh [steps]      (FCM_LAYOUTS="1x2" reruns some layouts; the report reads all logs)
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../.." && pwd)
+steps=${1:-12}
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=passive
+lmp=${FCM_LMP:-$root/build/lmp}
+logs="$root/doc/bench/developed"
+mkdir -p "$logs"
+cd "$(mktemp -d)"
+for case in "0.3 0.16 128" "0.4 0.2532 96"; do
+  set -- $case
+  for tol in 1e-3 1e-4; do
+    for pc in pairwise lubrication; do
+      for layout in ${FCM_LAYOUTS:-1x1 1x2 2x1}; do
+        ranks=${layout%x*} threads=${layout#*x}
+        # --bind-to none: Open MPI binds a rank to one core, where its threads would share it
+        OMP_NUM_THREADS=$threads mpirun -np "$ranks" --bind-to none -x OMP_NUM_THREADS -x OMP_WAIT_POLICY "$lmp" \
+          -in "$here/in.developed" -var data "$here/developed_phi$1.data" -var a "$2" -var grid "$3" \
+          -var tol "$tol" -var pc "$pc" -var steps "$steps" -screen none \
+          -log "$logs/phi$1_tol${tol}_${pc}_${layout}.log"
+      done
+    done
+  done
+done
+/usr/bin/python3 "$here/developed_report.py" "$logs" > "$root/doc/bench/developed.txt"
+cat "$root/doc/bench/developed.txt"
