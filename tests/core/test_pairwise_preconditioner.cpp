@@ -194,30 +194,34 @@ TEST(PairwisePreconditioner, SolvesAsEq47InFewerIterations)
   fcm::MobilityProblem pb;
   pb.force = force.data(), pb.torque = torque.data(), pb.radius = c.radius.data();
   std::copy(strain, strain + 5, pb.imposed_strain);
-  std::vector<double> out[2][4];
-  fcm::SolveReport rep[2];
-  const fcm::LubricatedPreconditioner kinds[2] = {fcm::LubricatedPreconditioner::Lubrication,
-                                                  fcm::LubricatedPreconditioner::Pairwise};
-  for (int k = 0; k < 2; k++) {
-    out[k][0].resize(5 * n), out[k][1].assign(5 * n, 0.0), out[k][2].assign(3 * n, 0.0),
-        out[k][3].assign(3 * n, 0.0);
-    rep[k] = fcm::solve_lubricated(
-        m, pb, c.pairs, {out[k][0].data(), out[k][1].data(), out[k][2].data(), out[k][3].data()},
-        true, pcg(1e-11), kinds[k]);
-    EXPECT_TRUE(rep[k].converged);
-    EXPECT_FALSE(rep[k].preconditioner_fallback);
+  // with the stresslet unknowns (S_tot) and without them (constrain false: forces and torques only)
+  for (const bool constrain : {true, false}) {
+    std::vector<double> out[2][4];
+    fcm::SolveReport rep[2];
+    const fcm::LubricatedPreconditioner kinds[2] = {fcm::LubricatedPreconditioner::Lubrication,
+                                                    fcm::LubricatedPreconditioner::Pairwise};
+    for (int k = 0; k < 2; k++) {
+      out[k][0].resize(5 * n), out[k][1].assign(5 * n, 0.0), out[k][2].assign(3 * n, 0.0),
+          out[k][3].assign(3 * n, 0.0);
+      rep[k] = fcm::solve_lubricated(
+          m, pb, c.pairs, {out[k][0].data(), out[k][1].data(), out[k][2].data(), out[k][3].data()},
+          constrain, pcg(1e-11), kinds[k]);
+      EXPECT_TRUE(rep[k].converged);
+      EXPECT_FALSE(rep[k].preconditioner_fallback);
+    }
+    double worst = 0.0;
+    for (int f : {0, 2, 3}) {
+      double diff = 0.0, scale = 0.0;
+      for (size_t q = 0; q < out[0][f].size(); q++)
+        diff = std::max(diff, std::abs(out[1][f][q] - out[0][f][q])),
+        scale = std::max(scale, std::abs(out[0][f][q]));
+      worst = std::max(worst, diff / scale);
+    }
+    std::printf(
+        "[ pairwise pc ] cluster at tol 1e-11%s: eq. 47 %d iterations, pairwise %d; max rel. "
+        "difference of S, V, Omega %.1e\n",
+        constrain ? "" : " without S_tot", rep[0].iterations, rep[1].iterations, worst);
+    EXPECT_LT(worst, 1e-8) << constrain;
+    EXPECT_LT(rep[1].iterations, rep[0].iterations) << constrain;
   }
-  double worst = 0.0;
-  for (int f : {0, 2, 3}) {
-    double diff = 0.0, scale = 0.0;
-    for (size_t q = 0; q < out[0][f].size(); q++)
-      diff = std::max(diff, std::abs(out[1][f][q] - out[0][f][q])),
-      scale = std::max(scale, std::abs(out[0][f][q]));
-    worst = std::max(worst, diff / scale);
-  }
-  std::printf("[ pairwise pc ] cluster at tol 1e-11: eq. 47 %d iterations, pairwise %d; max rel. "
-              "difference of S, V, Omega %.1e\n",
-              rep[0].iterations, rep[1].iterations, worst);
-  EXPECT_LT(worst, 1e-8);
-  EXPECT_LT(rep[1].iterations, rep[0].iterations);
 }
