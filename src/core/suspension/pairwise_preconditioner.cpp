@@ -145,7 +145,7 @@ void PairwisePreconditioner::apply(const std::vector<double> &r, std::vector<dou
   apply_far(r, z);    // z = C r, then less C E^T w
   const Eigen::Map<const Eigen::VectorXd> y(z.data(), static_cast<Eigen::Index>(nf));
   Eigen::Map<Eigen::VectorXd>(w.data(), static_cast<Eigen::Index>(nf)) = factor_->ldlt.solve(y);
-  // z_f = y_f - E C E^T w = R w (S = R + E C E^T)
+  // z_f = R w with the full R, so that R^-1 z_f = w exactly (y_f - E C E^T w would be R_strong w)
   motion_product(mobility_, pairs_.first, pairs_.second, by_sphere_, resistance_, w.data(),
                  z.data());
   if (!constrain_) return;
