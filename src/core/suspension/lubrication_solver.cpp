@@ -57,8 +57,9 @@ namespace {
   /* eq. 43 for the unknowns x = (F_lub, S_tot) on the particles with neighbours (F_lub) and all
      particles (S_tot): A x = (R^-1 F_lub + M_Fg F_lub - M_Sg S_tot, M_FE F_lub - M_SE S_tot), one
      mobility apply with (F_lub, -S_tot) and R^-1 F_lub from the recursion of eq. 58-59, preconditioned
-     by P^-1 = diag(R, kappa) (eq. 47) or, where given, the pairwise preconditioner. The velocities accrue from the applies: eq. 61 (gamma_all) for
-     the particles without neighbours, eq. 60 (gamma_paired = R^-1 F_lub) for those with. */
+     by P^-1 = diag(R, kappa) (eq. 47) or, where given, the pairwise preconditioner. The velocities
+     accrue from the applies: eq. 61 (gamma_all) for the particles without neighbours, eq. 60
+     (gamma_paired = R^-1 F_lub) for those with. */
   class LubricatedSystem : public CgSystem {
    public:
     LubricatedSystem(FcmMobility &mobility, const MobilityProblem &problem,

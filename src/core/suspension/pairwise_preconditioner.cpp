@@ -37,13 +37,11 @@ namespace {
     return all;
   }
 
-  // the largest entry of a pair's lubrication velocity-force block
-  double lubrication_strength(const PairMatrix &correction)
+  // the largest entry of a pair's lubrication velocity-force block (144 compact entries)
+  double lubrication_strength(const double *motion)
   {
     double big = 0.0;
-    for (int r = 0; r < 12; r++)
-      for (int c = 0; c < 12; c++)
-        big = std::max(big, std::abs(correction(11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6)));
+    for (int q = 0; q < 144; q++) big = std::max(big, std::abs(motion[q]));
     return big;
   }
 
@@ -74,7 +72,7 @@ PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, cons
   std::vector<double> strength(mine);
   for (size_t p = 0; p < mine; p++) {
     ends[2 * p] = pairs.first[p], ends[2 * p + 1] = pairs.second[p];
-    strength[p] = lubrication_strength(pairs.correction[p]);
+    strength[p] = lubrication_strength(resistance.data() + 144 * p);
   }
   size_t offset;
   const std::vector<int> all_ends = gather_pairs(mobility, ends, 2, MPI_INT, offset);
@@ -95,11 +93,9 @@ PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, cons
     strong_first_.push_back(pairs.first[p]), strong_second_.push_back(pairs.second[p]);
     weighted_excess_.push_back(w * pairs.fcm_excess[p]);
     for (int r = 0; r < 12; r++)
-      for (int c = 0; c < 12; c++) {
-        const int br = 11 * (r / 6) + r % 6, bc = 11 * (c / 6) + c % 6;
-        blocks[144 * p + 12 * r + c] =
-            pairs.correction[p](br, bc) + weighted_excess_.back()(br, bc);
-      }
+      for (int c = 0; c < 12; c++)
+        blocks[144 * p + 12 * r + c] = resistance[144 * p + 12 * r + c] +
+            weighted_excess_.back()(11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6);
   }
   const std::vector<double> all_blocks = gather_pairs(mobility, blocks, 144, MPI_DOUBLE, offset);
   strong_by_sphere_ = pairs_of_spheres(n_, strong_first_, strong_second_);
