@@ -17,7 +17,12 @@ namespace {
 
   inline int wrap(int i, int n)
   {
-    if (i >= 0 && i < n) return i;    // the common case, without a division
+    // the common cases (within one period of the cell) without a division
+    if (i >= 0) {
+      if (i < n) return i;
+      if (i < 2 * n) return i - n;
+    } else if (i >= -n)
+      return i + n;
     const int r = i % n;
     return r < 0 ? r + n : r;
   }
@@ -71,9 +76,9 @@ namespace {
       for (int q = 0; q < 3 * n; q++) tdx[q] = (q / 3) * dx;
       for (auto &a : rows) a.assign(3 * size_t(n), 0.0);
     }
-    std::vector<double> x3, tdx, y, z;             // tdx[3 t + c] = t dx: r_x - rx0 along a row
-    std::vector<double> window3, beta3, plane3;    // sheared grids (traverse)
-    std::array<std::vector<double>, 4> rows;       // moment patterns or accumulators
+    std::vector<double> x3, tdx, y, z;          // tdx[3 t + c] = t dx: r_x - rx0 along a row
+    std::vector<double> rows3, beta3;           // sheared grids (traverse)
+    std::array<std::vector<double>, 4> rows;    // moment patterns or accumulators
   };
 
   /* --------------------------------------------------------------------
@@ -82,9 +87,11 @@ namespace {
      start at y = lo_y + k yz/nz, and row j at x = lo_x + j xy/ny + k xz/nz, so only the x factors'
      centre moves from row to row. The factors are computed once where they do not change: z for the
      stencil, y for every plane when yz = 0, x for every row on an orthogonal grid. Sheared rows take
-     their x factors from a window holding every row of the plane, carried from row to row by
-     E_t(j+1) = E_t(j) a_j beta^t, a_{j+1} = a_j exp(-tau^2/s^2) (tau = xy/ny; no exponential per row),
-     since r_t(j) = r_t(0) + j tau.
+     their x factors from a table of the plane's rows over a window of columns, each row made from the
+     one before by E_t(j+1) = E_t(j) a_j beta^t, a_{j+1} = a_j exp(-tau^2/s^2) (tau = xy/ny; no
+     exponential per row), since r_t(j) = r_t(0) + j tau. The table depends on the plane only through
+     its first row's origin, so it is built once per stencil when xz = yz = 0 (a shear of xy alone, as
+     fix deform's), instead of once per plane: building it cost as much as the rows' own work.
   ---------------------------------------------------------------------- */
 
   template <class RowFn>
@@ -112,7 +119,19 @@ namespace {
     int beta_known = 0;                                       // entries of beta3 filled
     double y_known = std::nan(""), o_known = std::nan("");    // origins of the cached y, x rows
     int j_first = 0, j_count = 0, w_first = 0, window = 0, jc_known = -1;
-    double ry0 = 0.0, a_first = 0.0;
+    double ry0 = 0.0;
+    // Sheared rows: row tj of a plane starts at x = o0 + tj tilt_xy, so its points |r_x| <= half are
+    // i in [ceil(u0 - tj shift), floor(v0 - tj shift)], u0 and v0 in units of dx; incrementally, with no
+    // division per row. Both ends move monotonically with tj, so the plane's first and last rows bound
+    // the window.
+    const double shift = tilt_xy / dx;
+    double o0 = 0.0, u0 = 0.0, v0 = 0.0;
+    auto row_first = [&](int tj) {
+      return static_cast<int>(std::ceil(u0 - tj * shift));
+    };
+    auto row_last = [&](int tj) {
+      return static_cast<int>(std::floor(v0 - tj * shift));
+    };
     for (int tk = 0; tk < k_count; tk++) {
       const int k = k_first + tk;
       const int kl = wrap(k, g.nz) - g.z_begin;
@@ -128,48 +147,41 @@ namespace {
       }
       if (j_count == 0) continue;
       double *plane = g.data + size_t(kl) * g.ny * g.nx_padded * 3;
-      double a = 0.0;
-      if (sheared) {    // the plane's x window [w_first, w_first + window), at its first row
-        const double o0 = box.lo[0] + j_first * tilt_xy + k * tilt_xz;
+      if (sheared) {    // the plane's x window [w_first, w_first + window) and its rows' factors
+        o0 = box.lo[0] + j_first * tilt_xy + k * tilt_xz;
         if (o0 != o_known || j_count != jc_known) {
-          int f0, c0, f1, c1;
-          index_range(p[0], o0, dx, half, f0, c0);
-          index_range(p[0], o0 + (j_count - 1) * tilt_xy, dx, half, f1, c1);
-          w_first = std::min(f0, f1);
-          window = std::max(f0 + c0, f1 + c1) - w_first;
-          if (scratch.plane3.size() < 3 * size_t(window)) {
-            scratch.plane3.resize(3 * size_t(window)), scratch.window3.resize(3 * size_t(window));
-            scratch.beta3.resize(3 * size_t(window));
+          u0 = (p[0] - half - o0) / dx, v0 = (p[0] + half - o0) / dx;
+          const int last_row = j_count - 1;
+          w_first = std::min(row_first(0), row_first(last_row));
+          window = std::max(row_last(0), row_last(last_row)) + 1 - w_first;
+          const size_t width = 3 * size_t(window);
+          if (scratch.rows3.size() < j_count * width) scratch.rows3.resize(j_count * width);
+          if (scratch.beta3.size() < width) scratch.beta3.resize(width);
+          for (; beta_known < window; beta_known++) {
+            const double b = beta_known == 0 ? 1.0 : scratch.beta3[3 * beta_known - 1] * beta;
+            scratch.beta3[3 * beta_known] = scratch.beta3[3 * beta_known + 1] =
+                scratch.beta3[3 * beta_known + 2] = b;
           }
           const double r0 = o0 + w_first * dx - p[0];
-          gaussian_row3(r0, dx, sigma, window, scratch.plane3.data());
-          a_first = std::exp(-(2.0 * r0 * tilt_xy + tilt_xy * tilt_xy) / (2.0 * s2));
+          gaussian_row3(r0, dx, sigma, window, scratch.rows3.data());
+          double a = std::exp(-(2.0 * r0 * tilt_xy + tilt_xy * tilt_xy) / (2.0 * s2));
+          const double *__restrict bt = scratch.beta3.data();
+          for (int tj = 1; tj < j_count; tj++, a *= a_step) {
+            const double *__restrict e = scratch.rows3.data() + (tj - 1) * width;
+            double *__restrict next = scratch.rows3.data() + tj * width;
+            for (size_t q = 0; q < width; q++) next[q] = e[q] * (a * bt[q]);
+          }
           o_known = o0, jc_known = j_count;
         }
-        for (; beta_known < window; beta_known++) {
-          const double b = beta_known == 0 ? 1.0 : scratch.beta3[3 * beta_known - 1] * beta;
-          scratch.beta3[3 * beta_known] = scratch.beta3[3 * beta_known + 1] =
-              scratch.beta3[3 * beta_known + 2] = b;
-        }
-        std::copy(scratch.plane3.begin(), scratch.plane3.begin() + 3 * window,
-                  scratch.window3.begin());
-        a = a_first;
       }
       int jw = wrap(j_first, g.ny);
       for (int tj = 0; tj < j_count; tj++, jw = (jw + 1 == g.ny) ? 0 : jw + 1) {
         if (sheared) {
-          const double x_origin = box.lo[0] + (j_first + tj) * tilt_xy + k * tilt_xz;
-          int first;
-          index_range(p[0], x_origin, dx, half, first, row.count);
+          const int first = row_first(tj);
+          row.count = std::max(0, row_last(tj) - first + 1);
           row.i_first = wrap(first, g.nx);
-          row.rx0 = x_origin + first * dx - p[0];
-          if (tj > 0) {
-            double *__restrict e = scratch.window3.data();
-            const double *__restrict bt = scratch.beta3.data();
-            for (int q = 0; q < 3 * window; q++) e[q] *= a * bt[q];
-            a *= a_step;
-          }
-          row.x3 = scratch.window3.data() + 3 * (first - w_first);
+          row.rx0 = o0 + tj * tilt_xy + first * dx - p[0];
+          row.x3 = scratch.rows3.data() + tj * 3 * size_t(window) + 3 * (first - w_first);
         }
         row.data = plane + size_t(jw) * g.nx_padded * 3;
         row.ry = ry0 + tj * dy;
