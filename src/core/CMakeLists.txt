@@ -5,8 +5,9 @@
 #                pairs (eq. 39-45)
 #   contact/     the contact laws (eq. 70, 76)
 #   suspension/  one step's solve: imposed flow, the PCGs (eq. 33, 43-61), the plan, the warm start
+#   thermal/     Brownian motion: counter-based random numbers (issue 14)
 #   unbounded/   reference solutions in an unbounded fluid (off the plugin)
-set(core_folders geometry far_field near_field contact suspension)
+set(core_folders geometry far_field near_field contact suspension thermal)
 add_library(fcmcore STATIC
   geometry/neighbor_skin.cpp
   geometry/periodic_box.cpp

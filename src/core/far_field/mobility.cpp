@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace fcm {
 
@@ -70,9 +71,33 @@ void FcmMobility::apply(const Moments &in, const Averages &out)
   t1 = MPI_Wtime();
   times.project += t1 - t0;
   stokes_.backward();
-  t0 = MPI_Wtime();
-  times.backward_fft += t0 - t1;
+  times.backward_fft += MPI_Wtime() - t1;
+  average(out);
+  times.applies++;
+}
 
+/* ----------------------------------------------------------------------
+   one thermal draw: the fluctuating velocity field in k-space (spectral_stokes.h) -> inverse FFT ->
+   integrate -> sum the slabs' shares; (V, Omega, E) with covariance 2 kT M / dt
+------------------------------------------------------------------------- */
+
+void FcmMobility::apply_thermal(double two_kt_over_dt, const ThermalKey &key, const Averages &out)
+{
+  if (!(two_kt_over_dt >= 0.0))
+    throw std::invalid_argument("the thermal noise needs 2 kT / dt >= 0");
+  const double t0 = MPI_Wtime();
+  stokes_.thermal_velocity(box_, options_.viscosity, filter_variance_, two_kt_over_dt, key);
+  const double t1 = MPI_Wtime();
+  times.project += t1 - t0;
+  stokes_.backward();
+  times.backward_fft += MPI_Wtime() - t1;
+  average(out);
+}
+
+// integrate the grid's velocity against the envelopes; the slabs' shares summed over the ranks
+void FcmMobility::average(const Averages &out)
+{
+  double t0 = MPI_Wtime();
   // with one rank the integrals go straight to out; otherwise into one buffer, reduced at once
   const size_t sizes[3] = {3 * size_t(n_), 3 * size_t(n_), 5 * size_t(n_)};
   double *targets[3] = {out.velocity, out.angular_velocity, out.strain_rate};
@@ -93,7 +118,7 @@ void FcmMobility::apply(const Moments &in, const Averages &out)
       if (targets[f]) std::fill(targets[f], targets[f] + sizes[f], 0.0);
   }
   spreader_.integrate(stokes_.slab(), local);
-  t1 = MPI_Wtime();
+  const double t1 = MPI_Wtime();
   times.integrate += t1 - t0;
 
   if (nranks_ > 1) {
@@ -107,7 +132,6 @@ void FcmMobility::apply(const Moments &in, const Averages &out)
       }
     times.reduce += MPI_Wtime() - t1;
   }
-  times.applies++;
 }
 
 }    // namespace fcm

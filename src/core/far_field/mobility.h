@@ -43,6 +43,11 @@ class FcmMobility {
   // out = M (F, T, S) for the moments given (null pointers are zeros); outputs not wanted may be null.
   void apply(const Moments &in, const Averages &out);
 
+  // out = one draw of the Brownian velocities (V, Omega, E), covariance 2 kT M / dt for two_kt_over_dt
+  // = 2 kT / dt (fluctuation-dissipation; fluctuating FCM, spectral_stokes.h), the same on any number
+  // of ranks and threads for one key. Not counted in times.applies.
+  void apply_thermal(double two_kt_over_dt, const ThermalKey &key, const Averages &out);
+
   int particles() const { return n_; }
   MPI_Comm comm() const { return comm_; }
   // Rank 0's value of a decision on every rank: what the replicated computations around the collective
@@ -82,6 +87,7 @@ class FcmMobility {
   int n_ = 0;
   double filter_variance_ = 0.0, filter_fraction_ = 0.0, grid_spacing_ = 0.0;
   std::vector<double> partial_;    // this rank's share of the integrals before the reduction
+  void average(const Averages &out);
 };
 
 }    // namespace fcm

@@ -190,6 +190,86 @@ void SpectralStokes::project(const PeriodicBox &box, double mu, double filter_va
   }
 }
 
+/* ----------------------------------------------------------------------
+   Fluctuating FCM (Keaveny, J. Comput. Phys. 269, 2014), drawn in Fourier space:
+
+     u_hat(k) = sqrt(2 kT / (dt V mu)) exp(-k^2 sigma_f^2 / 2) (I - k k / k^2) xi(k) / |k|,
+
+   xi complex white noise, E[xi xi^H] = I (real and imaginary parts N(0, 1/2)), with xi(-k) = conj xi(k)
+   so that u is real. With FFTW's unnormalised inverse, u = sum_k u_hat e^{ik.x} has covariance
+   (2 kT / dt) (N / V) times the map f -> u of solve() (which holds 1/N and the filter exp(-k^2
+   sigma_f^2)), and the envelope averages J u = w S^T u, w = V / N, have covariance
+   w^2 S^T Cov(u) S = (2 kT / dt) w S^T A S = (2 kT / dt) M for the discrete operator itself: the
+   envelope split, the tilted grid and the removed modes included. The zero mode and the Nyquist modes
+   are zero, as in project().
+   The r2c half spectrum stores both k and -k only in its kx = 0 plane; there the mode of the smaller
+   global index draws xi and its partner takes the conjugate, whichever rank holds either.
+------------------------------------------------------------------------- */
+
+void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double filter_variance,
+                                      double two_kt_over_dt, const ThermalKey &key)
+{
+  const int nx = slab_.nx, ny = slab_.ny, nz = slab_.nz, nxc = nx / 2 + 1;
+  const double amplitude = std::sqrt(two_kt_over_dt / (box.volume() * mu));
+  const auto ex = box.wave_vector(1, 0, 0), ey = box.wave_vector(0, 1, 0),
+             ez = box.wave_vector(0, 0, 1);
+  const double ex2 = ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2];
+  const PhiloxKey philox_key = key.key();
+  auto *u = reinterpret_cast<fftw_complex *>(data_);
+  const ptrdiff_t rows = y_count_ * nz;
+#pragma omp parallel num_threads(threads_)
+  {
+    std::vector<double> filter(nxc, 1.0);    // exp(-k^2 sigma_f^2 / 2) along the row
+#pragma omp for schedule(static)
+    for (ptrdiff_t jk = 0; jk < rows; jk++) {
+      const ptrdiff_t jl = jk / nz;
+      const int k = static_cast<int>(jk % nz), j = static_cast<int>(y_begin_ + jl);
+      bool ny_nyq, nz_nyq;
+      const int my = mode(j, ny, ny_nyq);
+      const int mz = mode(k, nz, nz_nyq);
+      fftw_complex *row = u + (size_t(jl) * nz + k) * nxc * 3;
+      const double base[3] = {my * ey[0] + mz * ez[0], my * ey[1] + mz * ez[1],
+                              my * ey[2] + mz * ez[2]};
+      if (filter_variance > 0.0) {
+        const double b = (base[0] * ex[0] + base[1] * ex[1] + base[2] * ex[2]) / ex2;
+        const double c0 = base[0] * base[0] + base[1] * base[1] + base[2] * base[2] - b * b * ex2;
+        gaussian_row(b, 1.0, 1.0 / std::sqrt(filter_variance * ex2), nxc, filter.data());
+        const double fc = std::exp(-0.5 * filter_variance * c0);
+        for (double &v : filter) v *= fc;
+      }
+      // the kx = 0 plane's partner of this row: -k, at global rows (ny - j) % ny, (nz - k) % nz
+      const uint64_t own = uint64_t(j) * nz + k;
+      const uint64_t partner = uint64_t((ny - j) % ny) * nz + (nz - k) % nz;
+      for (int i = 0; i < nxc; i++) {
+        bool nx_nyq;
+        const int mx = mode(i, nx, nx_nyq);
+        fftw_complex *f = row + 3 * i;
+        if (ny_nyq || nz_nyq || nx_nyq || (mx == 0 && my == 0 && mz == 0)) {
+          for (int c = 0; c < 3; c++) f[c][0] = f[c][1] = 0.0;
+          continue;
+        }
+        const bool conjugate = i == 0 && partner < own;
+        const uint64_t index = (conjugate ? partner : own) * nxc + i;
+        double xi[3][2];
+        for (int c = 0; c < 3; c++) {
+          const PhiloxCounter counter = {uint32_t(index), uint32_t(index >> 32), uint32_t(c),
+                                         key.step_high()};
+          const auto z = standard_normal_pair(counter, philox_key);
+          xi[c][0] = M_SQRT1_2 * z[0];
+          xi[c][1] = (conjugate ? -M_SQRT1_2 : M_SQRT1_2) * z[1];
+        }
+        const double kv[3] = {base[0] + mx * ex[0], base[1] + mx * ex[1], base[2] + mx * ex[2]};
+        const double k2 = kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2];
+        const double g = amplitude * filter[i] / std::sqrt(k2);
+        for (int part = 0; part < 2; part++) {
+          const double kx = (kv[0] * xi[0][part] + kv[1] * xi[1][part] + kv[2] * xi[2][part]) / k2;
+          for (int c = 0; c < 3; c++) f[c][part] = g * (xi[c][part] - kv[c] * kx);
+        }
+      }
+    }
+  }
+}
+
 void SpectralStokes::solve(const PeriodicBox &box, double mu, double filter_variance)
 {
   forward();

@@ -17,6 +17,7 @@
 #ifndef FCM_SPECTRAL_STOKES_H
 #define FCM_SPECTRAL_STOKES_H
 
+#include "counter_rng.h"
 #include "grid_slab.h"
 #include "periodic_box.h"
 #include "plan_effort.h"
@@ -43,6 +44,14 @@ class SpectralStokes {
   // Force density in slab() -> velocity in slab(), for viscosity mu on box, with the envelope filter
   // exp(-k^2 sigma_f^2) of envelope_split.h (filter_variance = sigma_f^2; 0: none).
   void solve(const PeriodicBox &box, double mu, double filter_variance = 0.0);
+
+  // The thermal velocity field in k-space, replacing the slab's contents (backward() then gives it on
+  // the grid): a Gaussian field whose covariance is (2 kT / dt) / w_cell times the operator that
+  // solve() applies, so that its envelope averages have covariance 2 kT M / dt (fluctuation-dissipation;
+  // w_cell = V / N is the integration weight). The draw depends only on key and each mode's global
+  // index: the same on any number of ranks and threads.
+  void thermal_velocity(const PeriodicBox &box, double mu, double filter_variance,
+                        double two_kt_over_dt, const ThermalKey &key);
 
   // The three phases of solve(), exposed for the timing breakdown of the benchmarks.
   void forward();

@@ -1,0 +1,181 @@
+// The thermal noise of fluctuating FCM (issue 14): the counter-based generator against its authors'
+// known answers, and the fluctuation-dissipation theorem for the discrete operator, Cov(V, Omega) =
+// 2 kT M / dt with M from deterministic applies, on a tilted grid with the envelope split; the draws the
+// same on any number of ranks and threads.
+
+#include "counter_rng.h"
+#include "mobility.h"
+#include "mobility_fixture.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+using fcmtest::cube;
+using fcmtest::options;
+using fcmtest::random_suspension;
+
+TEST(Thermal, PhiloxMatchesRandom123KnownAnswers)
+{
+  // Random123 (D. E. Shaw Research), tests/kat_vectors, the three "philox4x32 10" lines: counter,
+  // key, output
+  struct Case {
+    fcm::PhiloxCounter counter;
+    fcm::PhiloxKey key;
+    fcm::PhiloxCounter expect;
+  };
+  const Case cases[3] = {{{0, 0, 0, 0}, {0, 0}, {0x6627e8d5, 0xe169c58d, 0xbc57ac4c, 0x9b00dbd8}},
+                         {{0xffffffff, 0xffffffff, 0xffffffff, 0xffffffff},
+                          {0xffffffff, 0xffffffff},
+                          {0x408f276d, 0x41c83b0e, 0xa20bc7c6, 0x6d5451fd}},
+                         {{0x243f6a88, 0x85a308d3, 0x13198a2e, 0x03707344},
+                          {0xa4093822, 0x299f31d0},
+                          {0xd16cfe09, 0x94fdcceb, 0x5001e420, 0x24126ea1}}};
+  for (const Case &c : cases) EXPECT_EQ(fcm::philox4x32_10(c.counter, c.key), c.expect);
+}
+
+TEST(Thermal, NormalsHaveUnitVarianceAndNoCorrelation)
+{
+  const int n = 200000;
+  double sum[2] = {0, 0}, sq[2] = {0, 0}, cross = 0.0;
+  for (int i = 0; i < n; i++) {
+    const auto z = fcm::standard_normal_pair({uint32_t(i), 0, 7, 0}, {12345, 0});
+    for (int q = 0; q < 2; q++) sum[q] += z[q], sq[q] += z[q] * z[q];
+    cross += z[0] * z[1];
+  }
+  // standard errors: mean 1/sqrt(n), variance sqrt(2/n), cross moment 1/sqrt(n)
+  for (int q = 0; q < 2; q++) {
+    EXPECT_LT(std::abs(sum[q] / n), 5.0 / std::sqrt(n));
+    EXPECT_LT(std::abs(sq[q] / n - 1.0), 5.0 * std::sqrt(2.0 / n));
+  }
+  EXPECT_LT(std::abs(cross / n), 5.0 / std::sqrt(n));
+}
+
+namespace {
+
+struct Scene {
+  fcm::PeriodicBox box;
+  fcmtest::Suspension s;
+  fcm::FcmOptions o;
+};
+
+// three spheres close enough to couple, in a tilted box whose grid affords the envelope split
+Scene scene(int threads = 1)
+{
+  Scene sc;
+  sc.box = cube(6.0);
+  sc.box.xy = 1.5;
+  sc.s = random_suspension(3, 0.8, 1.0, sc.box, 4, 0.3);
+  sc.o = options(24, 24, 24, 5.0);
+  sc.o.threads = threads;
+  return sc;
+}
+
+// the 6n x 6n mobility (F, T) -> (V, Omega), one apply per column
+std::vector<double> mobility_matrix(fcm::FcmMobility &m, int n)
+{
+  const int dim = 6 * n;
+  std::vector<double> mat(size_t(dim) * dim), f(3 * n), t(3 * n), v(3 * n), w(3 * n);
+  for (int col = 0; col < dim; col++) {
+    std::fill(f.begin(), f.end(), 0.0), std::fill(t.begin(), t.end(), 0.0);
+    (col < 3 * n ? f[col] : t[col - 3 * n]) = 1.0;
+    m.apply({f.data(), t.data(), nullptr}, {v.data(), w.data(), nullptr});
+    for (int row = 0; row < dim; row++)
+      mat[size_t(row) * dim + col] = row < 3 * n ? v[row] : w[row - 3 * n];
+  }
+  return mat;
+}
+
+std::vector<double> draw(fcm::FcmMobility &m, int n, double two_kt_over_dt, uint64_t step)
+{
+  std::vector<double> out(6 * size_t(n));
+  m.apply_thermal(two_kt_over_dt, {2024u, step}, {out.data(), out.data() + 3 * n, nullptr});
+  return out;
+}
+
+}    // namespace
+
+TEST(Thermal, CovarianceIsTwoKtMobilityOverDt)
+{
+  const Scene sc = scene();
+  const int n = sc.s.n(), dim = 6 * n;
+  fcm::FcmMobility m(MPI_COMM_SELF, sc.o);
+  m.set_configuration(sc.box, n, sc.s.x.data(), sc.s.radius.data());
+  ASSERT_GT(m.filter_variance(), 0.0);    // the split's half filter is part of what is checked
+  const double two_kt_over_dt = 2.0 * 0.7 / 0.01;
+  const std::vector<double> mob = mobility_matrix(m, n);
+  const int samples = 3000;
+  std::vector<double> mean(dim, 0.0), cov(size_t(dim) * dim, 0.0);
+  for (int k = 0; k < samples; k++) {
+    const std::vector<double> x = draw(m, n, two_kt_over_dt, k);
+    for (int i = 0; i < dim; i++) {
+      mean[i] += x[i];
+      for (int j = 0; j < dim; j++) cov[size_t(i) * dim + j] += x[i] * x[j];
+    }
+  }
+  // the sample covariance about the known mean 0, entry by entry in units of its standard error
+  // sqrt((C_ii C_jj + C_ij^2) / K) for Gaussian samples; the mean in units of sqrt(C_ii / K)
+  double worst = 0.0, worst_mean = 0.0, worst_rel = 0.0;
+  for (int i = 0; i < dim; i++) {
+    const double cii = two_kt_over_dt * mob[size_t(i) * dim + i];
+    worst_mean = std::max(worst_mean, std::abs(mean[i] / samples) / std::sqrt(cii / samples));
+    for (int j = 0; j < dim; j++) {
+      const double cij = two_kt_over_dt * mob[size_t(i) * dim + j];
+      const double cjj = two_kt_over_dt * mob[size_t(j) * dim + j];
+      const double se = std::sqrt((cii * cjj + cij * cij) / samples);
+      const double got = cov[size_t(i) * dim + j] / samples;
+      worst = std::max(worst, std::abs(got - cij) / se);
+      if (i == j) worst_rel = std::max(worst_rel, std::abs(got / cij - 1.0));
+    }
+  }
+  EXPECT_LT(worst, 4.5);
+  EXPECT_LT(worst_mean, 4.5);
+  std::printf("[ thermal ] %d samples, %d x %d covariance: worst entry %.2f standard errors, worst "
+              "mean %.2f, variances within %.1f %% of 2 kT M / dt\n",
+              samples, dim, dim, worst, worst_mean, 100.0 * worst_rel);
+}
+
+TEST(Thermal, DrawIsTheSameOnAnyRankAndThreadCount)
+{
+  int nranks;
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  const Scene one = scene(1), two = scene(2);
+  const int n = one.s.n();
+  fcm::FcmMobility serial(MPI_COMM_SELF, one.o), threaded(MPI_COMM_SELF, two.o),
+      parallel(MPI_COMM_WORLD, one.o);
+  for (fcm::FcmMobility *m : {&serial, &threaded, &parallel})
+    m->set_configuration(one.box, n, one.s.x.data(), one.s.radius.data());
+  for (uint64_t step : {uint64_t(0), uint64_t(1) << 33}) {
+    const auto a = draw(serial, n, 1.0, step), b = draw(threaded, n, 1.0, step),
+               c = draw(parallel, n, 1.0, step);
+    double scale = 0.0, db = 0.0, dc = 0.0;
+    for (size_t q = 0; q < a.size(); q++) {
+      scale = std::max(scale, std::abs(a[q]));
+      db = std::max(db, std::abs(b[q] - a[q])), dc = std::max(dc, std::abs(c[q] - a[q]));
+    }
+    EXPECT_LT(db, 1e-12 * scale) << "2 threads";
+    EXPECT_LT(dc, 1e-12 * scale) << nranks << " ranks";
+    // another step is another draw
+    const auto other = draw(serial, n, 1.0, step + 1);
+    EXPECT_GT(std::abs(other[0] - a[0]), 1e-6 * scale);
+  }
+}
+
+TEST(Thermal, DumbInputs)
+{
+  const Scene sc = scene();
+  fcm::FcmMobility m(MPI_COMM_SELF, sc.o);
+  m.set_configuration(sc.box, sc.s.n(), sc.s.x.data(), sc.s.radius.data());
+  std::vector<double> v(3 * sc.s.n());
+  EXPECT_THROW(m.apply_thermal(-1.0, {1u, 0}, {v.data(), nullptr, nullptr}), std::invalid_argument);
+  EXPECT_THROW(m.apply_thermal(std::nan(""), {1u, 0}, {v.data(), nullptr, nullptr}),
+               std::invalid_argument);
+  // kT = 0: no noise at all
+  m.apply_thermal(0.0, {1u, 0}, {v.data(), nullptr, nullptr});
+  for (double x : v) EXPECT_EQ(x, 0.0);
+}
