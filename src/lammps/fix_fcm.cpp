@@ -91,9 +91,10 @@ std::vector<double> gather_all(const std::vector<double> &send, MPI_Comm comm, i
 FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
     lubrication_gap_floor(0.0), mu_user(0.0), order(AB4), guard_flag(1), guard_order(AB4),
-    warned_stiffness(false), warned_preconditioner(false), converge_error(0), flow_flag(0),
-    state(nullptr), nhistory(0), history_dt(0.0), restored(false), setup_logged(false),
-    virial(nullptr), warned_skin(false), deform_fix(nullptr), advance_deferred(false)
+    warned_stiffness(false), warned_preconditioner(false), converge_error(0), temperature(0.0),
+    seed(0), flow_flag(0), state(nullptr), nhistory(0), history_dt(0.0), restored(false),
+    setup_logged(false), virial(nullptr), warned_skin(false), deform_fix(nullptr),
+    advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -184,6 +185,18 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
       need(1, "stresslet");
       options->stresslets = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "temp") {
+      need(1, "temp");
+      temperature = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(temperature >= 0.0))
+        error->all(FLERR, "Fix fcm temp {}: the temperature must be >= 0", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "seed") {
+      need(1, "seed");
+      seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (seed <= 0)
+        error->all(FLERR, "Fix fcm seed {}: the seed must be a positive integer", seed);
+      iarg += 2;
     } else if (key == "converge") {
       need(1, "converge");
       const std::string v = arg[iarg + 1];
@@ -213,6 +226,9 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
   }
   if (!have_mu) error->all(FLERR, "Fix fcm needs the viscosity: mu <value>");
   if (!have_grid) error->all(FLERR, "Fix fcm needs the grid: grid <nx> <ny> <nz>");
+  if (temperature > 0.0 && seed == 0)
+    error->all(FLERR, "Fix fcm temp {} needs the thermal noise's seed: seed <positive integer>",
+               temperature);
 
   // LAMMPS's viscosity is in pressure x time; the core works in force units: mu / nktv2p
   options->mobility.viscosity = mu_user / force->nktv2p;
@@ -360,6 +376,23 @@ void FixFCM::init()
   }
   lubrication_functions = functions;
   lubrication_gap_floor = near_field ? near_field->lubrication_gap_floor() : 0.0;
+
+  // Brownian motion is built for the far field of forces and torques so far (issue 14)
+  if (temperature > 0.0) {
+    if (near_field)
+      error->all(FLERR,
+                 "Fix fcm temp > 0 with pair_style fcm/lub: Brownian lubrication (near-field noise "
+                 "of covariance 2 kT R^L / dt) is not implemented yet; keep the spheres apart with "
+                 "another pair style (e.g. soft, yukawa/colloid, granular)");
+    if (options->stresslets)
+      error->all(FLERR,
+                 "Fix fcm temp > 0 needs 'stresslet no': the rigidity constraint under thermal "
+                 "noise (the drifter-corrector scheme) is not implemented yet");
+    if (flow_flag || domain->deform_flag)
+      error->all(FLERR,
+                 "Fix fcm temp > 0 with an imposed flow: a strain needs the stresslets, whose "
+                 "thermal noise is not implemented yet");
+  }
 }
 
 void FixFCM::setup(int /*vflag*/)
@@ -743,6 +776,46 @@ void FixFCM::log_setup() const
                             : " no stresslets\n";
   for (const auto &line : plan.left_out) text += "  left out: " + line + "\n";
   utils::logmesg(lmp, text);
+}
+
+/* ----------------------------------------------------------------------
+   the Brownian displacement of the step, Euler-Maruyama: x += dt V_B, with V_B and Omega_B drawn at the
+   configuration of this step's solve with covariance 2 kT M / dt (fluctuating FCM), keyed by the seed
+   and the step (the same on any decomposition). No thermal drift: the FCM mobility of forces and
+   torques is divergence free (Keaveny 2014), and only the deterministic velocities enter the
+   Adams-Bashforth history (noise there would change its variance). v and omega become the
+   deterministic plus the Brownian velocities. Vector 19: the step's sum |V_B|^2 dt over
+   sum 6 kT / (6 pi mu a), i.e. D_B / D_0 of the step, one sample of the short-time self-diffusion
+   against the isolated sphere's.
+------------------------------------------------------------------------- */
+
+void FixFCM::brownian_step()
+{
+  const double kt = force->boltz * temperature, dt = update->dt;
+  const int n = static_cast<int>(gradius.size());
+  std::vector<double> vb(3 * size_t(n)), wb(3 * size_t(n));
+  try {
+    solver->brownian_velocities(2.0 * kt / dt, {uint32_t(seed), uint64_t(update->ntimestep)},
+                                vb.data(), wb.data());
+  } catch (std::logic_error &e) {
+    error->all(FLERR, "Fix fcm: {}", e.what());
+  }
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int s = local_index[i];
+    if (s < 0) continue;
+    for (int c = 0; c < 3; c++) {
+      v[i][c] += vb[3 * s + c];
+      omega[i][c] += wb[3 * s + c];
+      x[i][c] += dt * vb[3 * s + c];
+    }
+  }
+  double square = 0.0, dilute = 0.0;
+  for (int s = 0; s < n; s++) {
+    for (int c = 0; c < 3; c++) square += vb[3 * s + c] * vb[3 * s + c];
+    dilute += 6.0 * kt / (6.0 * M_PI * options->mobility.viscosity * gradius[s]);
+  }
+  vector[VECTOR_BROWNIAN] = n > 0 ? square * dt / dilute : 0.0;
 }
 
 double FixFCM::compute_vector(int i)

@@ -56,12 +56,13 @@ class FixFCM : public Fix {
   enum Integrator { EULER = 1, AB2 = 2, AB4 = 4 };
   // the global vector (NVECTOR values); restart files hold its first NVECTOR_RESTART, those of format 2
   enum {
-    NVECTOR = 18,
+    NVECTOR = 19,
     NVECTOR_RESTART = 10,    // and the stiffness number (format 3)
     VECTOR_STRESSLET = 2,
     VECTOR_TOTAL = 10,
     VECTOR_STIFFNESS = 16,
     VECTOR_ORDER = 17,
+    VECTOR_BROWNIAN = 18,
     RESTART_FORMAT = 3
   };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
@@ -92,6 +93,8 @@ class FixFCM : public Fix {
   bool warned_stiffness;         // the stiffness warning is given once per run
   bool warned_preconditioner;    // the pairwise preconditioner's fallback warning, once per run
   int converge_error;            // 1: a PCG that does not converge is an error, 0: a warning
+  double temperature;            // temp keyword: Brownian motion at kT = boltz T (0: none)
+  int seed;                      // seed keyword: the thermal noise's key with the step number
   int flow_flag;                 // user gave a constant velocity gradient
   double flow[9];                // g_ij row-major, u_inf_i = g_ij x_j
   double **state;                // NSTATE columns per atom
@@ -137,6 +140,7 @@ class FixFCM : public Fix {
   void log_setup() const;
   void log_timing() const;
   void push_history(bool overwrite_newest);
+  void brownian_step();
   void advance_box();
 };
 

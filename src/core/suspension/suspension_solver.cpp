@@ -263,4 +263,18 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   return out;
 }
 
+void SuspensionSolver::brownian_velocities(double two_kt_over_dt, const ThermalKey &key,
+                                           double *velocity, double *angular_velocity)
+{
+  if (plan_.stresslets)
+    throw std::logic_error("Brownian motion with stresslets (the rigidity constraint of eq. 11 "
+                           "under thermal noise) is "
+                           "not implemented yet: use 'stresslet no' without an imposed strain");
+  if (plan_.lubrication)
+    throw std::logic_error(
+        "Brownian motion with lubrication (near-field noise of covariance 2 kT R^L / dt) is not "
+        "implemented yet: use no pair_style fcm/lub with a temperature");
+  mobility_.apply_thermal(two_kt_over_dt, key, {velocity, angular_velocity, nullptr});
+}
+
 }    // namespace fcm

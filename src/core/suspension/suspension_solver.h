@@ -108,6 +108,13 @@ class SuspensionSolver {
   const SuspensionSolution &solve(const Suspension &spheres, const ImposedFlow &flow,
                                   const NearPairs &pairs, const double *last, const double *before);
 
+  // One draw of the Brownian velocities for the configuration of the last prepare(): V and Omega (3n
+  // each) with covariance 2 kT M / dt, M the FCM mobility of forces and torques (fluctuating FCM,
+  // spectral_stokes.h). Throws std::logic_error where the plan holds stresslets or lubrication, whose
+  // thermal noise (the drifter-corrector scheme, R^L's square root) is not built yet.
+  void brownian_velocities(double two_kt_over_dt, const ThermalKey &key, double *velocity,
+                           double *angular_velocity);
+
   const SolvePlan &plan() const { return plan_; }
   const FcmMobility &mobility() const { return mobility_; }
   double smallest_resolution() const { return resolution_[0]; }    // a/dx of the smallest sphere

@@ -1,0 +1,140 @@
+"""Brownian motion with fix fcm (issue 14, far field of forces and torques): temp T seed S.
+
+1. One sphere in a periodic box: the one-step Brownian velocities have variance 2 kT mu / dt per component,
+   mu the periodic self-mobility of Hasimoto (1959; translation) and 1 - 4 pi a^3 / (3 L^3) times
+   1 / (8 pi mu a^3) (rotation), within their standard errors (fluctuation-dissipation; diffusion
+   D = kT mu).
+2. The same seed gives the same trajectory on 1, 2 and 3 ranks, and a new seed another one.
+3. temp 0 is the deterministic run, bit for bit; what is not built yet is refused clearly."""
+
+import math
+import unittest
+
+from lmptest import read_dump, run_lmp
+
+A, L, MU, KT, DT = 1.0, 10.0, 1.0, 0.5, 0.01
+
+
+def hasimoto(c):
+    return 1.0 - 2.837297 * c + 4.18879 * c**3 - 27.36 * c**6
+
+
+ONE_SPHERE = f"""units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box block 0 {L} 0 {L} 0 {L}
+create_box 1 box
+create_atoms 1 single 3.1 4.7 6.2
+set atom 1 diameter {2 * A}
+pair_style zero 1.0
+pair_coeff * *
+fix hydro all fcm mu {MU} grid 24 24 24 stresslet no temp {KT} seed 2024 integrator euler fft estimate
+timestep {DT}
+variable vx equal vx[1]
+variable vy equal vy[1]
+variable vz equal vz[1]
+compute om all property/atom omegax omegay omegaz
+compute w all reduce sum c_om[1] c_om[2] c_om[3]
+thermo_style custom step v_vx v_vy v_vz c_w[1] c_w[2] c_w[3] f_hydro[19]
+thermo_modify format float %.17g
+thermo 1
+run {{steps}}
+"""
+
+# a few spheres with a soft repulsion and a force, for the decomposition checks
+FEW = f"""units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+comm_modify vel yes
+region box block 0 {L} 0 {L} 0 {L}
+create_box 1 box
+{{spheres}}
+set group all diameter {2 * A}
+pair_style soft 2.4
+pair_coeff * * 2.0
+fix push all addforce 0.2 0.0 -0.1
+fix hydro all fcm mu {MU} grid 24 24 24 stresslet no {{thermal}} integrator ab2 tol 1e-10 fft estimate
+timestep {DT}
+dump d all custom 10 out.dump id x y z vx vy vz omegax omegay omegaz
+dump_modify d format float %.17g sort id
+run 10
+"""
+
+
+# twelve spheres on a jittered 3 x 2 x 2 lattice (gaps of at least 1.0), the same ids on any rank count
+SPHERES = "\n".join(
+    f"create_atoms 1 single {1.0 + 3.3 * i + 0.3 * math.sin(i + 2 * j + 4 * k)} "
+    f"{1.5 + 5.0 * j + 0.4 * math.cos(3 * i + j)} {2.0 + 5.0 * k + 0.3 * math.sin(i * j + k)}"
+    for i in range(3) for j in range(2) for k in range(2))
+FEW = FEW.replace("{spheres}", SPHERES)
+
+
+class OneSphere(unittest.TestCase):
+    def test_variance_is_two_kt_mobility_over_dt(self):
+        steps = 3000
+        run = run_lmp(ONE_SPHERE.replace("{steps}", str(steps)))
+        rows = run.thermo()[1:]    # step 0 is the set-up solve: no noise
+        self.assertEqual(len(rows), steps)
+        k = len(rows)
+        c = A / L
+        translation = 2.0 * KT * hasimoto(c) / (6.0 * math.pi * MU * A) / DT
+        rotation = 2.0 * KT * (1.0 - 4.0 * math.pi / 3.0 * c**3) / (8.0 * math.pi * MU * A**3) / DT
+        for names, expect in ((("v_vx", "v_vy", "v_vz"), translation), (("c_w[1]", "c_w[2]", "c_w[3]"), rotation)):
+            # three components of k samples about the known mean 0: standard error sqrt(2 / 3k) relative
+            samples = [r[n] for r in rows for n in names]
+            variance = sum(s * s for s in samples) / len(samples)
+            se = expect * math.sqrt(2.0 / len(samples))
+            mean = sum(samples) / len(samples)
+            label = "translation" if expect == translation else "rotation"
+            with self.subTest(label):
+                self.assertLess(abs(variance - expect), 4.0 * se, f"variance {variance} against {expect}")
+                self.assertLess(abs(mean), 4.0 * math.sqrt(expect / len(samples)))
+            print(f"[ brownian ] {label}: variance / (2 kT mu / dt) = {variance / expect:.4f} "
+                  f"(standard error {se / expect:.4f}, {k} steps)")
+        # vector 19: D_B / D_0 of a step; its mean is the Hasimoto factor
+        ratio = sum(r["f_hydro[19]"] for r in rows) / k
+        self.assertLess(abs(ratio - hasimoto(c)), 4.0 * hasimoto(c) * math.sqrt(2.0 / (3 * k)))
+
+
+class Decomposition(unittest.TestCase):
+    def final(self, thermal, nprocs):
+        run = run_lmp(FEW.replace("{thermal}", thermal), nprocs=nprocs)
+        return read_dump(run.path("out.dump"))
+
+    def test_same_seed_same_trajectory_on_any_rank_count(self):
+        one = self.final("temp 0.5 seed 77", 1)
+        for nprocs in (2, 3):
+            other = self.final("temp 0.5 seed 77", nprocs)
+            worst = max(abs(p[key] - q[key]) for p, q in zip(one, other) for key in ("x", "y", "z", "vx"))
+            self.assertLess(worst, 1e-9, f"{nprocs} ranks")
+        another = self.final("temp 0.5 seed 78", 1)
+        moved = max(abs(p["x"] - q["x"]) for p, q in zip(one, another))
+        self.assertGreater(moved, 1e-3)
+
+    def test_temp_zero_is_the_deterministic_run_bit_for_bit(self):
+        plain = self.final("", 1)
+        zero = self.final("temp 0 seed 5", 1)
+        self.assertEqual(len(plain), 12)
+        for p, q in zip(plain, zero):
+            for key in ("x", "y", "z", "vx", "vy", "vz", "omegax"):
+                self.assertEqual(p[key], q[key])
+
+
+class Refused(unittest.TestCase):
+    def refused(self, thermal, needle):
+        script = FEW.replace("{thermal}", thermal)
+        run = run_lmp(script, check=False)
+        self.assertNotEqual(run.returncode, 0)
+        self.assertIn(needle, run.log)
+
+    def test_what_is_not_built_yet_is_an_error(self):
+        self.refused("temp 0.5", "needs the thermal noise's seed")
+        self.refused("temp -1 seed 3", "the temperature must be >= 0")
+        self.refused("temp 0.5 seed 3 stresslet yes", "needs 'stresslet no'")
+        self.refused("temp 0.5 seed 3 flow 0 1 0 0 0 0 0 0 0", "with an imposed flow")
+
+
+if __name__ == "__main__":
+    unittest.main()
