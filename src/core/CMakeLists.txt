@@ -35,12 +35,15 @@ add_library(fcmcore STATIC
   suspension/stresslet_solver.cpp
   suspension/suspension_solver.cpp
   suspension/time_step_guard.cpp
+  thermal/normal_rows.cpp
 )
 list(TRANSFORM core_folders PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(fcmcore PUBLIC ${core_folders})
 target_link_libraries(fcmcore PUBLIC ${FFTW3_MPI_LIBRARY} ${FFTW3_OMP_LIBRARY} PkgConfig::FFTW3
                       Eigen3::Eigen MPI::MPI_CXX OpenMP::OpenMP_CXX)
 target_compile_options(fcmcore PRIVATE -Wall -Wextra)
+# the thermal noise's normals: vector logarithms and sines from glibc's libmvec (normal_rows.h)
+set_source_files_properties(thermal/normal_rows.cpp PROPERTIES COMPILE_OPTIONS "-O3;-ffast-math;-fopenmp-simd")
 # The core's users (plugin, tests, tools) must be compiled with the same instruction set: Eigen's
 # templates are instantiated on both sides, and mixed flags break the one-definition rule.
 if(FCM_NATIVE)

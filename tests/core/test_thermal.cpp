@@ -6,6 +6,7 @@
 #include "counter_rng.h"
 #include "mobility.h"
 #include "mobility_fixture.h"
+#include "normal_rows.h"
 
 #include <gtest/gtest.h>
 #include <mpi.h>
@@ -54,6 +55,21 @@ TEST(Thermal, NormalsHaveUnitVarianceAndNoCorrelation)
     EXPECT_LT(std::abs(sq[q] / n - 1.0), 5.0 * std::sqrt(2.0 / n));
   }
   EXPECT_LT(std::abs(cross / n), 5.0 / std::sqrt(n));
+}
+
+TEST(Thermal, VectorisedRowIsTheScalarDrawToRoundOff)
+{
+  // the row's vectorised Box-Muller (libmvec, fast-math) against the scalar one of counter_rng.h
+  const int count = 37;
+  std::vector<double> re(count), im(count);
+  const fcm::PhiloxKey key = {99u, 3u};
+  fcm::standard_normal_row(key, (uint64_t(1) << 32) + 5, count, 2u, 1u, re.data(), im.data());
+  for (int m = 0; m < count; m++) {
+    const uint64_t index = (uint64_t(1) << 32) + 5 + m;
+    const auto z = fcm::standard_normal_pair({uint32_t(index), uint32_t(index >> 32), 2u, 1u}, key);
+    EXPECT_NEAR(re[m], z[0], 1e-13 * (1.0 + std::abs(z[0])));
+    EXPECT_NEAR(im[m], z[1], 1e-13 * (1.0 + std::abs(z[1])));
+  }
 }
 
 namespace {

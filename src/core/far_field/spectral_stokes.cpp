@@ -1,6 +1,7 @@
 #include "spectral_stokes.h"
 
 #include "envelope.h"
+#include "normal_rows.h"
 
 #include <algorithm>
 #include <cmath>
@@ -220,6 +221,8 @@ void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double 
 #pragma omp parallel num_threads(threads_)
   {
     std::vector<double> filter(nxc, 1.0);    // exp(-k^2 sigma_f^2 / 2) along the row
+    std::vector<double> normals(
+        6 * size_t(nxc));    // the row's xi: component c at 2 c nxc (re), + nxc (im)
 #pragma omp for schedule(static)
     for (ptrdiff_t jk = 0; jk < rows; jk++) {
       const ptrdiff_t jl = jk / nz;
@@ -240,6 +243,18 @@ void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double 
       // the kx = 0 plane's partner of this row: -k, at global rows (ny - j) % ny, (nz - k) % nz
       const uint64_t own = uint64_t(j) * nz + k;
       const uint64_t partner = uint64_t((ny - j) % ny) * nz + (nz - k) % nz;
+      // the row's modes i >= 1 in one vectorised call per component; the kx = 0 mode alone, drawn the
+      // same way by the row that owns it and by its partner (normal_rows.h)
+      const bool conjugate = partner < own;
+      for (int c = 0; c < 3; c++) {
+        double *re = normals.data() + 2 * c * size_t(nxc), *im = re + nxc;
+        standard_normal_row(philox_key, own * nxc + 1, nxc - 1, uint32_t(c), key.step_high(),
+                            re + 1, im + 1);
+        const uint64_t index = (conjugate ? partner : own) * nxc;
+        const auto z = standard_normal_pair(
+            {uint32_t(index), uint32_t(index >> 32), uint32_t(c), key.step_high()}, philox_key);
+        re[0] = z[0], im[0] = conjugate ? -z[1] : z[1];
+      }
       for (int i = 0; i < nxc; i++) {
         bool nx_nyq;
         const int mx = mode(i, nx, nx_nyq);
@@ -248,15 +263,10 @@ void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double 
           for (int c = 0; c < 3; c++) f[c][0] = f[c][1] = 0.0;
           continue;
         }
-        const bool conjugate = i == 0 && partner < own;
-        const uint64_t index = (conjugate ? partner : own) * nxc + i;
         double xi[3][2];
         for (int c = 0; c < 3; c++) {
-          const PhiloxCounter counter = {uint32_t(index), uint32_t(index >> 32), uint32_t(c),
-                                         key.step_high()};
-          const auto z = standard_normal_pair(counter, philox_key);
-          xi[c][0] = M_SQRT1_2 * z[0];
-          xi[c][1] = (conjugate ? -M_SQRT1_2 : M_SQRT1_2) * z[1];
+          const double *re = normals.data() + 2 * c * size_t(nxc), *im = re + nxc;
+          xi[c][0] = M_SQRT1_2 * re[i], xi[c][1] = M_SQRT1_2 * im[i];
         }
         const double kv[3] = {base[0] + mx * ex[0], base[1] + mx * ex[1], base[2] + mx * ex[2]};
         const double k2 = kv[0] * kv[0] + kv[1] * kv[1] + kv[2] * kv[2];

@@ -16,17 +16,24 @@ namespace fcm {
 using PhiloxCounter = std::array<uint32_t, 4>;
 using PhiloxKey = std::array<uint32_t, 2>;
 
-// Ten rounds of the Philox S-box: two 32 x 32 -> 64-bit products per round, the key bumped by the Weyl
-// constants between rounds (Random123's philox4x32_R with R = 10).
-inline PhiloxCounter philox4x32_10(PhiloxCounter c, PhiloxKey k)
+// Ten rounds of the Philox S-box on (c0, c1, c2, c3): two 32 x 32 -> 64-bit products per round, the key
+// bumped by the Weyl constants between rounds (Random123's philox4x32_R with R = 10). Scalars, not
+// arrays, so that loops over counters vectorise (normal_rows.h).
+inline void philox_rounds(uint32_t &c0, uint32_t &c1, uint32_t &c2, uint32_t &c3, uint32_t k0,
+                          uint32_t k1)
 {
   constexpr uint32_t M0 = 0xD2511F53u, M1 = 0xCD9E8D57u, W0 = 0x9E3779B9u, W1 = 0xBB67AE85u;
   for (int round = 0; round < 10; round++) {
-    if (round > 0) k[0] += W0, k[1] += W1;
-    const uint64_t p0 = uint64_t(M0) * c[0], p1 = uint64_t(M1) * c[2];
-    c = {uint32_t(p1 >> 32) ^ c[1] ^ k[0], uint32_t(p1), uint32_t(p0 >> 32) ^ c[3] ^ k[1],
-         uint32_t(p0)};
+    if (round > 0) k0 += W0, k1 += W1;
+    const uint64_t p0 = uint64_t(M0) * c0, p1 = uint64_t(M1) * c2;
+    const uint32_t n0 = uint32_t(p1 >> 32) ^ c1 ^ k0, n2 = uint32_t(p0 >> 32) ^ c3 ^ k1;
+    c1 = uint32_t(p1), c3 = uint32_t(p0), c0 = n0, c2 = n2;
   }
+}
+
+inline PhiloxCounter philox4x32_10(PhiloxCounter c, const PhiloxKey &k)
+{
+  philox_rounds(c[0], c[1], c[2], c[3], k[0], k[1]);
   return c;
 }
 
