@@ -681,25 +681,47 @@ void FixFCM::check_skin()
   if (domain->deform_flag) fcm::fastest_corners(domain->h_rate, domain->h_ratelo, corners);
   const int interval = std::max(neighbor->every, neighbor->delay);
   const int steps = neighbor->dist_check ? 2 * interval : interval;
-  double needed = 0.0;
+  // Brownian motion: the isolated smallest sphere's diffusivity, kT / (6 pi mu a_min)
+  double a_min = HUGE_VAL, diffusivity = 0.0;
+  if (temperature > 0.0) {
+    double mine_a = HUGE_VAL;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) mine_a = std::min(mine_a, atom->radius[i]);
+    MPI_Allreduce(&mine_a, &a_min, 1, MPI_DOUBLE, MPI_MIN, world);
+    if (a_min < HUGE_VAL)
+      diffusivity = force->boltz * temperature / (6.0 * M_PI * options->mobility.viscosity * a_min);
+  }
+  double needed = 0.0, brownian = 0.0;
   try {
-    needed = fcm::skin_for_steps(steps, update->dt, v_max, corners);
+    brownian = fcm::brownian_skin(steps, update->dt, diffusivity);
+    needed = fcm::skin_for_steps(steps, update->dt, v_max, corners) + brownian;
   } catch (std::logic_error &e) {
     error->all(FLERR, "Fix fcm: the neighbor skin check: {}", e.what());
   }
   if (neighbor->skin >= needed) return;
   warned_skin = true;
   if (comm->me != 0) return;
-  const double per_step = needed / steps;
+  // the skin lasts k steps while k dt (2 v_max + c_1 + c_2) + b sqrt(k) <= skin, b the Brownian share
+  // of one step
+  const double drift = (needed - brownian) / steps, b = brownian / std::sqrt(double(steps));
+  int lasts = 0;
+  if (b == 0.0)
+    lasts = static_cast<int>(std::floor(neighbor->skin / drift));
+  else if (drift == 0.0)
+    lasts = static_cast<int>(std::floor(std::pow(neighbor->skin / b, 2)));
+  else
+    lasts = static_cast<int>(std::floor(
+        std::pow((-b + std::sqrt(b * b + 4.0 * drift * neighbor->skin)) / (2.0 * drift), 2)));
   const double unit = std::pow(10.0, std::floor(std::log10(needed)) - 1.0);
   error->warning(
       FLERR,
       "Fix fcm: neighbor skin {} lasts {} step(s) between list rebuilds in this run (the "
-      "atoms move up to {:.3g} and the box corners {:.3g} and {:.3g} per time unit; a skin "
-      "lasts k steps if skin >= k dt (2 v_max + c_1 + c_2)); with neigh_modify every {} "
-      "delay {} check {} {}: use neighbor {:.2g} or more (k = {})",
-      neighbor->skin, static_cast<int>(std::floor(neighbor->skin / per_step)), v_max, corners[0],
-      corners[1], neighbor->every, neighbor->delay, neighbor->dist_check ? "yes" : "no",
+      "atoms move up to {:.3g} and the box corners {:.3g} and {:.3g} per time unit, and "
+      "diffuse at up to {:.3g}; a skin lasts k steps if skin >= k dt (2 v_max + c_1 + c_2) + "
+      "10 sqrt(2 D_0 k dt)); with neigh_modify every {} delay {} check {} {}: use neighbor "
+      "{:.2g} or more (k = {})",
+      neighbor->skin, lasts, v_max, corners[0], corners[1], diffusivity, neighbor->every,
+      neighbor->delay, neighbor->dist_check ? "yes" : "no",
       neighbor->dist_check
           ? fmt::format("a rebuild within {} step(s) is a dangerous build", interval)
           : fmt::format("the lists are rebuilt every {} step(s)", interval),

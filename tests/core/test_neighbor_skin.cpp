@@ -39,3 +39,12 @@ TEST(NeighborSkin, RefusesBadParameters)
   EXPECT_THROW(fcm::skin_for_steps(1, 0.01, NAN, c), std::invalid_argument);
   EXPECT_THROW(fcm::skin_for_steps(1, 0.01, -1.0, c), std::invalid_argument);
 }
+
+TEST(NeighborSkin, BrownianShareIsTenStandardDeviationsOfTheSteps)
+{
+  // two spheres, 5 standard deviations each of sqrt(2 D k dt) per component
+  EXPECT_NEAR(fcm::brownian_skin(2, 0.01, 0.5), 10.0 * std::sqrt(2.0 * 0.5 * 2 * 0.01), 1e-15);
+  EXPECT_EQ(fcm::brownian_skin(3, 0.01, 0.0), 0.0);
+  EXPECT_THROW(fcm::brownian_skin(1, 0.01, -1.0), std::invalid_argument);
+  EXPECT_THROW(fcm::brownian_skin(0, 0.01, 1.0), std::invalid_argument);
+}

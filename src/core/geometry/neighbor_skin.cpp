@@ -35,4 +35,14 @@ double skin_for_steps(int k, double dt, double v_max, const double corner_speed[
   return k * dt * (2.0 * v_max + corner_speed[0] + corner_speed[1]);
 }
 
+double brownian_skin(int k, double dt, double diffusivity)
+{
+  const double none[2] = {0.0, 0.0};
+  skin_for_steps(k, dt, 0.0, none);    // the same checks of k and dt
+  if (!(diffusivity >= 0.0) || !std::isfinite(diffusivity))
+    throw std::invalid_argument("the diffusivity must be finite and non-negative, not " +
+                                std::to_string(diffusivity));
+  return 2.0 * 5.0 * std::sqrt(2.0 * diffusivity * k * dt);
+}
+
 }    // namespace fcm
