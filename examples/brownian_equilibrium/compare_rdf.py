@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Compare the pair distributions g(r) of two runs of in.brownian_equilibrium (fix ave/time files
+rdf_fcm.txt and rdf_langevin.txt): the mean over the samples of each run with a block-average standard
+error (10 blocks, so that correlated samples are not counted as independent), bin by bin, and the
+largest difference in units of the combined error. Prints a table; with --plot writes rdf.png.
+  compare_rdf.py rdf_fcm.txt rdf_langevin.txt [--plot]"""
+
+import math
+import sys
+
+
+def read_samples(path):
+    """Each sample: list of (r, g) rows of one fix ave/time block."""
+    samples, rows, expect = [], [], 0
+    with open(path) as fh:
+        for line in fh:
+            words = line.split()
+            if not words or words[0].startswith("#"):
+                continue
+            if len(words) == 2:    # block header: step, number of rows
+                if rows:
+                    samples.append(rows)
+                rows, expect = [], int(words[1])
+                continue
+            rows.append((float(words[1]), float(words[2])))
+    if rows and len(rows) == expect:
+        samples.append(rows)
+    return samples
+
+
+def block_mean(samples, blocks=10):
+    """Per bin: r, mean g and its standard error from the means of `blocks` consecutive blocks."""
+    n = len(samples) // blocks * blocks
+    size = n // blocks
+    out = []
+    for b in range(len(samples[0])):
+        means = [sum(s[b][1] for s in samples[k * size:(k + 1) * size]) / size for k in range(blocks)]
+        mean = sum(means) / blocks
+        var = sum((m - mean) ** 2 for m in means) / (blocks - 1)
+        out.append((samples[0][b][0], mean, math.sqrt(var / blocks)))
+    return out
+
+
+def main():
+    a, b = read_samples(sys.argv[1]), read_samples(sys.argv[2])
+    ga, gb = block_mean(a), block_mean(b)
+    print(f"# {len(a)} samples of {sys.argv[1]}, {len(b)} of {sys.argv[2]}; standard errors from 10 blocks")
+    print("#   r/a    g_1     err_1   g_2     err_2   (g_1 - g_2)/err")
+    worst = 0.0
+    for (r, m1, e1), (_, m2, e2) in zip(ga, gb):
+        err = math.hypot(e1, e2)
+        z = (m1 - m2) / err if err > 0 else 0.0
+        if m1 > 0 or m2 > 0:
+            worst = max(worst, abs(z))
+        print(f"{r:7.3f} {m1:7.4f} {e1:7.4f} {m2:7.4f} {e2:7.4f} {z:7.2f}")
+    print(f"# largest |difference| / error = {worst:.2f} over {len(ga)} bins")
+    if "--plot" in sys.argv:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5, 3.5))
+        for g, label in ((ga, "fix fcm temp (fluctuating FCM)"), (gb, "fix langevin, no hydrodynamics")):
+            ax.errorbar([p[0] for p in g], [p[1] for p in g], yerr=[p[2] for p in g], label=label,
+                        capsize=2, lw=1)
+        ax.set_xlabel("r / a")
+        ax.set_ylabel("g(r)")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig("rdf.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main()
