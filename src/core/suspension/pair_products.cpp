@@ -39,12 +39,15 @@ void pair_product(const FcmMobility &mobility, const std::vector<int> &first,
       const int sphere[2] = {first[p], second[p]};
       double in[22];
       for (int q = 0; q < m; q++) in[q] = x[generalized_index(n, sphere[q / entries], q % entries)];
+      // column by column (Eigen's blocks are column-major): each row's sum still runs over q in
+      // order from zero, so the result is that of the row-by-row loop to the bit
       const PairMatrix &b = blocks[p];
-      for (int r = 0; r < entries; r++) {
-        double row = 0.0;
-        for (int q = 0; q < m; q++) row += b(11 * a + r, block_index(q)) * in[q];
-        out[r] += row;
+      double row[11] = {};
+      for (int q = 0; q < m; q++) {
+        const double *column = b.data() + 22 * block_index(q) + 11 * a;
+        for (int r = 0; r < entries; r++) row[r] += column[r] * in[q];
       }
+      for (int r = 0; r < entries; r++) out[r] += row[r];
     }
     for (int r = 0; r < entries; r++) y[generalized_index(n, i, r)] = out[r];
   }
