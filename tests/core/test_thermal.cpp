@@ -7,7 +7,9 @@
 #include "mobility.h"
 #include "mobility_fixture.h"
 #include "normal_rows.h"
+#include "stresslet_solver.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -154,6 +156,93 @@ TEST(Thermal, CovarianceIsTwoKtMobilityOverDt)
   std::printf("[ thermal ] %d samples, %d x %d covariance: worst entry %.2f standard errors, worst "
               "mean %.2f, variances within %.1f %% of 2 kT M / dt\n",
               samples, dim, dim, worst, worst_mean, 100.0 * worst_rel);
+}
+
+TEST(Thermal, ConstrainedNoiseCovarianceIsTheSchurComplement)
+{
+  // With the rigidity constraint, the noise's E_B in the stresslet PCG's right-hand side: the sampled
+  // covariance of (V, Omega) is 2 kT / dt times the constrained mobility N, whose columns come from
+  // deterministic constrained solves of unit forces and torques. Two spheres 0.1 a apart, where the
+  // stresslets change the pair's relative mobility most.
+  Scene sc = scene();
+  sc.s.radius = {1.0, 1.0};
+  sc.s.x = {2.0, 3.0, 3.0, 4.05, 3.3, 2.8};
+  const int n = sc.s.n(), dim = 6 * n;
+  fcm::FcmMobility m(MPI_COMM_SELF, sc.o);
+  m.set_configuration(sc.box, n, sc.s.x.data(), sc.s.radius.data());
+  fcm::CgOptions pcg;
+  pcg.tolerance = 1e-9;
+  std::vector<double> f(3 * n), t(3 * n), v(3 * n), w(3 * n), s(5 * n);
+  auto constrained = [&](const double *force, const double *torque, const double *vb,
+                         const double *wb, const double *eb) {
+    fcm::MobilityProblem pb;
+    pb.force = force, pb.torque = torque, pb.radius = sc.s.radius.data();
+    pb.thermal_velocity = vb, pb.thermal_angular_velocity = wb, pb.thermal_strain = eb;
+    std::fill(s.begin(), s.end(), 0.0);
+    const fcm::SolveReport rep =
+        fcm::solve_mobility(m, pb, {s.data(), v.data(), w.data()}, true, pcg);
+    EXPECT_TRUE(rep.converged);
+  };
+  std::vector<double> mob(size_t(dim) * dim);
+  for (int col = 0; col < dim; col++) {
+    std::fill(f.begin(), f.end(), 0.0), std::fill(t.begin(), t.end(), 0.0);
+    (col < 3 * n ? f[col] : t[col - 3 * n]) = 1.0;
+    constrained(f.data(), t.data(), nullptr, nullptr, nullptr);
+    for (int row = 0; row < dim; row++)
+      mob[size_t(row) * dim + col] = row < 3 * n ? v[row] : w[row - 3 * n];
+  }
+  const double two_kt_over_dt = 3.0;
+  const int samples = 800;
+  // Entry by entry, and along the direction d that the constraint changes most: the generalized
+  // eigenvector of (N, M) whose eigenvalue lambda = d^T N d / d^T M d lies farthest from 1 (chosen from
+  // the deterministic matrices, not the samples). The variance of d.x over d^T C d is 1 +- sqrt(2 / K)
+  // for C = 2 kT N / dt, and would be 1 / lambda for the unconstrained 2 kT M / dt.
+  const std::vector<double> free_mob = mobility_matrix(m, n);
+  Eigen::MatrixXd cn(dim, dim), cm(dim, dim);
+  for (int i = 0; i < dim; i++)
+    for (int j = 0; j < dim; j++) {
+      cn(i, j) = 0.5 * two_kt_over_dt * (mob[size_t(i) * dim + j] + mob[size_t(j) * dim + i]);
+      cm(i, j) =
+          0.5 * two_kt_over_dt * (free_mob[size_t(i) * dim + j] + free_mob[size_t(j) * dim + i]);
+    }
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> pencil(cn, cm);
+  ASSERT_EQ(pencil.info(), Eigen::Success);
+  Eigen::Index pick = 0;
+  for (Eigen::Index q = 0; q < dim; q++)
+    if (std::abs(pencil.eigenvalues()[q] - 1.0) > std::abs(pencil.eigenvalues()[pick] - 1.0))
+      pick = q;
+  const Eigen::VectorXd d = pencil.eigenvectors().col(pick);
+  const double lambda = pencil.eigenvalues()[pick], along = d.dot(cn * d);
+  std::vector<double> cov(size_t(dim) * dim, 0.0), vb(3 * n), wb(3 * n), eb(5 * n);
+  double var_d = 0.0;
+  for (int k = 0; k < samples; k++) {
+    m.apply_thermal(two_kt_over_dt, {77u, uint64_t(k)}, {vb.data(), wb.data(), eb.data()});
+    constrained(nullptr, nullptr, vb.data(), wb.data(), eb.data());
+    Eigen::VectorXd x(dim);
+    for (int i = 0; i < dim; i++) x[i] = i < 3 * n ? v[i] : w[i - 3 * n];
+    var_d += std::pow(d.dot(x), 2);
+    for (int i = 0; i < dim; i++)
+      for (int j = 0; j < dim; j++) cov[size_t(i) * dim + j] += x[i] * x[j];
+  }
+  var_d /= samples * along;
+  const double se = std::sqrt(2.0 / samples);
+  double worst = 0.0;
+  for (int i = 0; i < dim; i++)
+    for (int j = 0; j < dim; j++) {
+      const double got = cov[size_t(i) * dim + j] / samples;
+      worst = std::max(worst,
+                       std::abs(got - cn(i, j)) /
+                           std::sqrt((cn(i, i) * cn(j, j) + cn(i, j) * cn(i, j)) / samples));
+    }
+  EXPECT_LT(worst, 4.5);
+  EXPECT_LT(std::abs(var_d - 1.0), 4.5 * se);
+  // the unconstrained covariance would miss by many standard errors along d
+  EXPECT_GT(std::abs(1.0 / lambda - 1.0), 4.0 * se);
+  std::printf(
+      "[ thermal ] constrained: %d samples, worst entry %.2f standard errors; along the "
+      "direction the stresslets change most (N / M = %.3f) the variance is %.3f of 2 kT N / dt "
+      "(+- %.3f; the unconstrained M would give %.3f)\n",
+      samples, worst, lambda, var_d, se, 1.0 / lambda);
 }
 
 TEST(Thermal, DrawIsTheSameOnAnyRankAndThreadCount)

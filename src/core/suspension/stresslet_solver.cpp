@@ -10,8 +10,10 @@ namespace fcm {
 
 double strain_rate_scale(const MobilityProblem &pb, int n, double mu)
 {
-  double e2 = 0.0, f2 = 0.0, t2 = 0.0;
+  double e2 = 0.0, f2 = 0.0, t2 = 0.0, b2 = 0.0;
   for (double e : pb.imposed_strain) e2 += e * e;
+  if (pb.thermal_strain)
+    for (int q = 0; q < 5 * n; q++) b2 += pb.thermal_strain[q] * pb.thermal_strain[q];
   for (int p = 0; p < n; p++) {
     const double a = pb.radius[p];
     for (int c = 0; c < 3; c++) {
@@ -19,7 +21,7 @@ double strain_rate_scale(const MobilityProblem &pb, int n, double mu)
       if (pb.torque) t2 += std::pow(pb.torque[3 * p + c] / (8.0 * M_PI * mu * a * a * a), 2);
     }
   }
-  return std::sqrt(e2) + (n > 0 ? std::sqrt(f2 / n) + std::sqrt(t2 / n) : 0.0);
+  return std::sqrt(e2) + (n > 0 ? std::sqrt(f2 / n) + std::sqrt(t2 / n) + std::sqrt(b2 / n) : 0.0);
 }
 
 namespace {
@@ -81,24 +83,36 @@ SolveReport solve_mobility(FcmMobility &mobility, const MobilityProblem &pb,
   SolveReport rep;
   rep.strain_scale = strain_rate_scale(pb, n, mu);
 
+  // the thermal noise's own velocities, added to those of the applies
+  auto add_thermal = [&]() {
+    for (size_t q = 0; q < 3 * size_t(n); q++) {
+      if (pb.thermal_velocity) sol.velocity[q] += pb.thermal_velocity[q];
+      if (pb.thermal_angular_velocity) sol.angular_velocity[q] += pb.thermal_angular_velocity[q];
+    }
+  };
   if (!constrain_stresslets || rep.strain_scale == 0.0) {
     std::fill(sol.stresslet, sol.stresslet + 5 * n, 0.0);
-    if (rep.strain_scale == 0.0) {    // nothing drives the suspension: everything is at rest
+    if (rep.strain_scale == 0.0 && !pb.thermal_velocity && !pb.thermal_angular_velocity) {
+      // nothing drives the suspension: everything is at rest
       std::fill(sol.velocity, sol.velocity + 3 * n, 0.0);
       std::fill(sol.angular_velocity, sol.angular_velocity + 3 * n, 0.0);
       return rep;
     }
     mobility.apply({pb.force, pb.torque, nullptr}, {sol.velocity, sol.angular_velocity, nullptr});
     rep.applies = 1;
+    add_thermal();
     return rep;
   }
 
-  // r = E_inf + E(F, T, S): the total strain rate, zero at the solution (eq. 33, step 1)
+  // r = E_inf + E(F, T, S) (+ E_B): the total strain rate, zero at the solution (eq. 33, step 1)
   std::vector<double> r(5 * size_t(n));
   mobility.apply({pb.force, pb.torque, sol.stresslet},
                  {sol.velocity, sol.angular_velocity, r.data()});
   for (int q = 0; q < n; q++)
     for (int c = 0; c < 5; c++) r[5 * q + c] += pb.imposed_strain[c];
+  if (pb.thermal_strain)
+    for (size_t q = 0; q < 5 * size_t(n); q++) r[q] += pb.thermal_strain[q];
+  add_thermal();
 
   StressletSystem system(mobility, pb, sol, rep.strain_scale);
   std::vector<double> s(sol.stresslet, sol.stresslet + 5 * size_t(n));

@@ -38,6 +38,13 @@ struct MobilityProblem {
   const double *torque = nullptr;                // 3n, may be null
   double imposed_strain[5] = {0, 0, 0, 0, 0};    // E_inf in the traceless basis
   const double *radius = nullptr;                // n
+  // Brownian motion: one draw of the noise's averages (FcmMobility::apply_thermal; 3n, 3n, 5n, or
+  // null). They join the solve linearly: E_B in the constraint's right-hand side, V_B and Omega_B in the
+  // velocities, so that the constrained noise V_B - M_VS M_ES^-1 E_B has the covariance 2 kT N / dt of
+  // the constrained mobility N = M_VF - M_VS M_ES^-1 M_EF (the Schur complement; tested).
+  const double *thermal_velocity = nullptr;
+  const double *thermal_angular_velocity = nullptr;
+  const double *thermal_strain = nullptr;
 };
 
 struct MobilitySolution {
@@ -53,7 +60,8 @@ inline double dilute_strain_resistance(double mu, double a)
   return 20.0 / 3.0 * M_PI * mu * std::pow(a, 3);
 }
 
-// |E_inf| + RMS(|F_n| / (6 pi mu a_n^2)) + RMS(|T_n| / (8 pi mu a_n^3)): the residuals' reference scale
+// |E_inf| + RMS(|F_n| / (6 pi mu a_n^2)) + RMS(|T_n| / (8 pi mu a_n^3)) (+ RMS(|E_B,n|) with thermal
+// noise): the residuals' reference scale
 double strain_rate_scale(const MobilityProblem &problem, int n, double mu);
 
 // Solve with the stresslet constraint (constrain_stresslets) or, without it, one apply with S = 0.
