@@ -36,6 +36,7 @@ add_library(fcmcore STATIC
   suspension/suspension_solver.cpp
   suspension/time_step_guard.cpp
   thermal/normal_rows.cpp
+  thermal/thermal_drift.cpp
 )
 list(TRANSFORM core_folders PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 target_include_directories(fcmcore PUBLIC ${core_folders})

@@ -8,6 +8,7 @@
 #include "mobility_fixture.h"
 #include "normal_rows.h"
 #include "stresslet_solver.h"
+#include "thermal_drift.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -243,6 +244,65 @@ TEST(Thermal, ConstrainedNoiseCovarianceIsTheSchurComplement)
       "direction the stresslets change most (N / M = %.3f) the variance is %.3f of 2 kT N / dt "
       "(+- %.3f; the unconstrained M would give %.3f)\n",
       samples, worst, lambda, var_d, se, 1.0 / lambda);
+}
+
+TEST(Thermal, RandomFiniteDifferenceIsTheDerivativeOfNAlongItsDirection)
+{
+  // Two spheres 0.1 a apart. Each draw of (1 / delta) [N(q + delta W / 2) - N(q - delta W / 2)] W must
+  // be sum_jk dN_ij / dx_k W_k W_j, the derivative tensor taken from central differences of all of N's
+  // force columns along each coordinate; its mean over W ~ N(0, I) is then sum_j dN_ij / dx_j = div N.
+  Scene sc = scene();
+  sc.s.radius = {1.0, 1.0};
+  sc.s.x = {2.0, 3.0, 3.0, 4.05, 3.3, 2.8};
+  const int n = 2, dim = 6 * n, nf = 3 * n;
+  fcm::FcmMobility m(MPI_COMM_SELF, sc.o);
+  fcm::CgOptions pcg;
+  pcg.tolerance = 1e-11;
+  std::vector<double> f(3 * n), v(3 * n), w(3 * n), s(5 * n);
+  // dn[(k * dim + i) * nf + j] = dN_ij / dx_k
+  std::vector<double> dn(size_t(nf) * dim * nf, 0.0);
+  const double h = 1e-3;
+  for (int k = 0; k < nf; k++)
+    for (const double side : {1.0, -1.0}) {
+      std::vector<double> xs(sc.s.x);
+      xs[k] += side * h;
+      m.set_configuration(sc.box, n, xs.data(), sc.s.radius.data());
+      for (int j = 0; j < nf; j++) {
+        std::fill(f.begin(), f.end(), 0.0), std::fill(s.begin(), s.end(), 0.0);
+        f[j] = 1.0;
+        fcm::MobilityProblem pb;
+        pb.force = f.data(), pb.radius = sc.s.radius.data();
+        fcm::solve_mobility(m, pb, {s.data(), v.data(), w.data()}, true, pcg);
+        for (int i = 0; i < dim; i++)
+          dn[(size_t(k) * dim + i) * nf + j] += side * (i < nf ? v[i] : w[i - nf]) / (2.0 * h);
+      }
+    }
+  double divergence = 0.0;    // the largest component of div N, for scale
+  for (int i = 0; i < dim; i++) {
+    double d = 0.0;
+    for (int j = 0; j < nf; j++) d += dn[(size_t(j) * dim + i) * nf + j];
+    divergence = std::max(divergence, std::abs(d));
+  }
+  m.set_configuration(sc.box, n, sc.s.x.data(), sc.s.radius.data());
+  double worst = 0.0, scale = 0.0;
+  std::vector<double> dv(3 * n), dw(3 * n), dir(3 * n);
+  for (uint64_t k = 0; k < 4; k++) {
+    fcm::random_finite_difference_drift(m, sc.box, n, sc.s.x.data(), sc.s.radius.data(), 1.0, 1e-4,
+                                        {5u, k}, pcg, dv.data(), dw.data());
+    fcm::thermal_drift_direction(n, {5u, k}, dir.data());
+    for (int i = 0; i < dim; i++) {
+      double expect = 0.0;
+      for (int a = 0; a < nf; a++)
+        for (int j = 0; j < nf; j++) expect += dn[(size_t(a) * dim + i) * nf + j] * dir[a] * dir[j];
+      worst = std::max(worst, std::abs((i < nf ? dv[i] : dw[i - nf]) - expect));
+      scale = std::max(scale, std::abs(expect));
+    }
+  }
+  EXPECT_GT(divergence, 1e-3 * scale);    // the drift the estimator samples is not zero
+  EXPECT_LT(worst, 1e-5 * scale);
+  std::printf("[ thermal ] drift: 4 random finite differences against the derivative tensor of N: "
+              "worst difference %.1e of the largest %.3g; largest component of div N %.3g\n",
+              worst / scale, scale, divergence);
 }
 
 TEST(Thermal, DrawIsTheSameOnAnyRankAndThreadCount)
