@@ -377,21 +377,13 @@ void FixFCM::init()
   lubrication_functions = functions;
   lubrication_gap_floor = near_field ? near_field->lubrication_gap_floor() : 0.0;
 
-  // Brownian motion is built for the far field of forces and torques so far (issue 14)
+  // Brownian motion is built for the far field (with or without stresslets) so far (issue 14)
   if (temperature > 0.0) {
     if (near_field)
       error->all(FLERR,
                  "Fix fcm temp > 0 with pair_style fcm/lub: Brownian lubrication (near-field noise "
                  "of covariance 2 kT R^L / dt) is not implemented yet; keep the spheres apart with "
                  "another pair style (e.g. soft, yukawa/colloid, granular)");
-    if (options->stresslets)
-      error->all(FLERR,
-                 "Fix fcm temp > 0 needs 'stresslet no': the rigidity constraint under thermal "
-                 "noise (the drifter-corrector scheme) is not implemented yet");
-    if (flow_flag || domain->deform_flag)
-      error->all(FLERR,
-                 "Fix fcm temp > 0 with an imposed flow: a strain needs the stresslets, whose "
-                 "thermal noise is not implemented yet");
   }
 }
 
@@ -538,10 +530,7 @@ void FixFCM::solve(Mode mode)
   gather(flow);
   const int n = static_cast<int>(gradius.size());
 
-  fcm::PeriodicBox box;
-  for (int c = 0; c < 3; c++) box.lo[c] = domain->boxlo[c];
-  box.lx = domain->xprd, box.ly = domain->yprd, box.lz = domain->zprd;
-  if (domain->triclinic) box.xy = domain->xy, box.xz = domain->xz, box.yz = domain->yz;
+  const fcm::PeriodicBox box = periodic_box();
   const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
   fcm::NearPairs pairs;
   const double pair_start = platform::walltime();
@@ -803,24 +792,38 @@ void FixFCM::log_setup() const
 /* ----------------------------------------------------------------------
    the Brownian displacement of the step, Euler-Maruyama: x += dt V_B, with V_B and Omega_B drawn at the
    configuration of this step's solve with covariance 2 kT M / dt (fluctuating FCM), keyed by the seed
-   and the step (the same on any decomposition). No thermal drift: the FCM mobility of forces and
-   torques is divergence free (Keaveny 2014), and only the deterministic velocities enter the
-   Adams-Bashforth history (noise there would change its variance). v and omega become the
+   and the step (the same on any decomposition); with stresslets the draw is constrained, of
+   covariance 2 kT N / dt, and carries the thermal drift kT div N (fcm::SuspensionSolver::
+   brownian_velocities). Only the deterministic velocities enter the Adams-Bashforth history (noise
+   there would change its variance). v and omega become the
    deterministic plus the Brownian velocities. Vector 19: the step's sum |V_B|^2 dt over
    sum 6 kT / (6 pi mu a), i.e. D_B / D_0 of the step, one sample of the short-time self-diffusion
    against the isolated sphere's.
 ------------------------------------------------------------------------- */
 
+// the box as the core sees it
+fcm::PeriodicBox FixFCM::periodic_box() const
+{
+  fcm::PeriodicBox box;
+  for (int c = 0; c < 3; c++) box.lo[c] = domain->boxlo[c];
+  box.lx = domain->xprd, box.ly = domain->yprd, box.lz = domain->zprd;
+  if (domain->triclinic) box.xy = domain->xy, box.xz = domain->xz, box.yz = domain->yz;
+  return box;
+}
+
 void FixFCM::brownian_step()
 {
+  const double start = platform::walltime();
   const double kt = force->boltz * temperature, dt = update->dt;
   const int n = static_cast<int>(gradius.size());
   std::vector<double> vb(3 * size_t(n)), wb(3 * size_t(n));
+  const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
   try {
-    solver->brownian_velocities(2.0 * kt / dt, {uint32_t(seed), uint64_t(update->ntimestep)},
-                                vb.data(), wb.data());
-  } catch (std::logic_error &e) {
-    error->all(FLERR, "Fix fcm: {}", e.what());
+    solver->brownian_velocities(periodic_box(), spheres, kt, dt,
+                                {uint32_t(seed), uint64_t(update->ntimestep)}, vb.data(),
+                                wb.data());
+  } catch (std::exception &e) {
+    error->all(FLERR, "Fix fcm: {} (step {})", e.what(), update->ntimestep);
   }
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -838,6 +841,7 @@ void FixFCM::brownian_step()
     dilute += 6.0 * kt / (6.0 * M_PI * options->mobility.viscosity * gradius[s]);
   }
   vector[VECTOR_BROWNIAN] = n > 0 ? square * dt / dilute : 0.0;
+  timing.seconds += platform::walltime() - start;    // its applies are in the solves' phase times
 }
 
 double FixFCM::compute_vector(int i)

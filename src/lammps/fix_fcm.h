@@ -141,6 +141,7 @@ class FixFCM : public Fix {
   void log_timing() const;
   void push_history(bool overwrite_newest);
   void brownian_step();
+  fcm::PeriodicBox periodic_box() const;
   void advance_box();
 };
 

@@ -1,10 +1,12 @@
-"""Brownian motion with fix fcm (issue 14, far field of forces and torques): temp T seed S.
+"""Brownian motion with fix fcm (issue 14, far field with or without stresslets): temp T seed S.
 
 1. One sphere in a periodic box: the one-step Brownian velocities have variance 2 kT mu / dt per component,
    mu the periodic self-mobility of Hasimoto (1959; translation) and 1 - 4 pi a^3 / (3 L^3) times
    1 / (8 pi mu a^3) (rotation), within their standard errors (fluctuation-dissipation; diffusion
-   D = kT mu).
-2. The same seed gives the same trajectory on 1, 2 and 3 ranks, and a new seed another one.
+   D = kT mu); without stresslets, and with them (a sphere alone is not moved by its own stresslet: the
+   same draws to 1e-7, through the constrained PCG and the drift).
+2. The same seed gives the same trajectory on 1, 2 and 3 ranks, with and without stresslets, and a new seed
+   another one.
 3. temp 0 is the deterministic run, bit for bit; what is not built yet is refused clearly."""
 
 import math
@@ -29,7 +31,7 @@ create_atoms 1 single 3.1 4.7 6.2
 set atom 1 diameter {2 * A}
 pair_style zero 1.0
 pair_coeff * *
-fix hydro all fcm mu {MU} grid 24 24 24 stresslet no temp {KT} seed 2024 integrator euler fft estimate
+fix hydro all fcm mu {MU} grid 24 24 24 stresslet {{stresslet}} temp {KT} seed 2024 integrator euler fft estimate
 timestep {DT}
 variable vx equal vx[1]
 variable vy equal vy[1]
@@ -55,7 +57,7 @@ set group all diameter {2 * A}
 pair_style soft 2.4
 pair_coeff * * 2.0
 fix push all addforce 0.2 0.0 -0.1
-fix hydro all fcm mu {MU} grid 24 24 24 stresslet no {{thermal}} integrator ab2 tol 1e-10 fft estimate
+fix hydro all fcm mu {MU} grid 24 24 24 {{thermal}} integrator ab2 tol 1e-10 fft estimate
 timestep {DT}
 dump d all custom 10 out.dump id x y z vx vy vz omegax omegay omegaz
 dump_modify d format float %.17g sort id
@@ -73,8 +75,13 @@ FEW = FEW.replace("{spheres}", SPHERES)
 
 class OneSphere(unittest.TestCase):
     def test_variance_is_two_kt_mobility_over_dt(self):
-        steps = 3000
-        run = run_lmp(ONE_SPHERE.replace("{steps}", str(steps)))
+        self.check_variance("no", 3000)
+
+    def test_variance_with_stresslets(self):
+        self.check_variance("yes", 1500)
+
+    def check_variance(self, stresslet, steps):
+        run = run_lmp(ONE_SPHERE.replace("{steps}", str(steps)).replace("{stresslet}", stresslet))
         rows = run.thermo()[1:]    # step 0 is the set-up solve: no noise
         self.assertEqual(len(rows), steps)
         k = len(rows)
@@ -91,7 +98,7 @@ class OneSphere(unittest.TestCase):
             with self.subTest(label):
                 self.assertLess(abs(variance - expect), 4.0 * se, f"variance {variance} against {expect}")
                 self.assertLess(abs(mean), 4.0 * math.sqrt(expect / len(samples)))
-            print(f"[ brownian ] {label}: variance / (2 kT mu / dt) = {variance / expect:.4f} "
+            print(f"[ brownian ] stresslet {stresslet}, {label}: variance / (2 kT mu / dt) = {variance / expect:.4f} "
                   f"(standard error {se / expect:.4f}, {k} steps)")
         # vector 19: D_B / D_0 of a step; its mean is the Hasimoto factor
         ratio = sum(r["f_hydro[19]"] for r in rows) / k
@@ -104,18 +111,20 @@ class Decomposition(unittest.TestCase):
         return read_dump(run.path("out.dump"))
 
     def test_same_seed_same_trajectory_on_any_rank_count(self):
-        one = self.final("temp 0.5 seed 77", 1)
-        for nprocs in (2, 3):
-            other = self.final("temp 0.5 seed 77", nprocs)
-            worst = max(abs(p[key] - q[key]) for p, q in zip(one, other) for key in ("x", "y", "z", "vx"))
-            self.assertLess(worst, 1e-9, f"{nprocs} ranks")
-        another = self.final("temp 0.5 seed 78", 1)
+        for stresslet in ("no", "yes"):
+            one = self.final(f"stresslet {stresslet} temp 0.5 seed 77", 1)
+            for nprocs in (2, 3):
+                other = self.final(f"stresslet {stresslet} temp 0.5 seed 77", nprocs)
+                worst = max(abs(p[key] - q[key]) for p, q in zip(one, other) for key in ("x", "y", "z", "vx"))
+                self.assertLess(worst, 1e-8, f"{nprocs} ranks, stresslet {stresslet}")
+        one = self.final("stresslet no temp 0.5 seed 77", 1)
+        another = self.final("stresslet no temp 0.5 seed 78", 1)
         moved = max(abs(p["x"] - q["x"]) for p, q in zip(one, another))
         self.assertGreater(moved, 1e-3)
 
     def test_temp_zero_is_the_deterministic_run_bit_for_bit(self):
-        plain = self.final("", 1)
-        zero = self.final("temp 0 seed 5", 1)
+        plain = self.final("stresslet no", 1)
+        zero = self.final("stresslet no temp 0 seed 5", 1)
         self.assertEqual(len(plain), 12)
         for p, q in zip(plain, zero):
             for key in ("x", "y", "z", "vx", "vy", "vz", "omegax"):
@@ -132,8 +141,13 @@ class Refused(unittest.TestCase):
     def test_what_is_not_built_yet_is_an_error(self):
         self.refused("temp 0.5", "needs the thermal noise's seed")
         self.refused("temp -1 seed 3", "the temperature must be >= 0")
-        self.refused("temp 0.5 seed 3 stresslet yes", "needs 'stresslet no'")
-        self.refused("temp 0.5 seed 3 flow 0 1 0 0 0 0 0 0 0", "with an imposed flow")
+        self.refused("temp 0.5 seed 3 seed -2", "the seed must be a positive integer")
+        script = FEW.replace("{thermal}", "temp 0.5 seed 3").replace(
+            "pair_style soft 2.4\npair_coeff * * 2.0",
+            "pair_style fcm/lub 2.8 contact exp 0.1 100\npair_coeff * *")
+        run = run_lmp(script, check=False)
+        self.assertNotEqual(run.returncode, 0)
+        self.assertIn("Brownian lubrication", run.log)
 
 
 if __name__ == "__main__":

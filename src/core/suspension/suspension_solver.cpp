@@ -1,5 +1,6 @@
 #include "suspension_solver.h"
 
+#include "thermal_drift.h"
 #include "traceless_basis.h"
 
 #include <algorithm>
@@ -263,18 +264,37 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
   return out;
 }
 
-void SuspensionSolver::brownian_velocities(double two_kt_over_dt, const ThermalKey &key,
+void SuspensionSolver::brownian_velocities(const PeriodicBox &box, const Suspension &spheres,
+                                           double kt, double dt, const ThermalKey &key,
                                            double *velocity, double *angular_velocity)
 {
-  if (plan_.stresslets)
-    throw std::logic_error("Brownian motion with stresslets (the rigidity constraint of eq. 11 "
-                           "under thermal noise) is "
-                           "not implemented yet: use 'stresslet no' without an imposed strain");
   if (plan_.lubrication)
     throw std::logic_error(
         "Brownian motion with lubrication (near-field noise of covariance 2 kT R^L / dt) is not "
         "implemented yet: use no pair_style fcm/lub with a temperature");
-  mobility_.apply_thermal(two_kt_over_dt, key, {velocity, angular_velocity, nullptr});
+  const int n = spheres.n;
+  if (!plan_.stresslets) {
+    mobility_.apply_thermal(2.0 * kt / dt, key, {velocity, angular_velocity, nullptr});
+    return;
+  }
+  std::vector<double> vb(3 * size_t(n)), wb(3 * size_t(n)), eb(5 * size_t(n)), s(5 * size_t(n));
+  mobility_.apply_thermal(2.0 * kt / dt, key, {vb.data(), wb.data(), eb.data()});
+  MobilityProblem noise;
+  noise.radius = spheres.radius;
+  noise.thermal_velocity = vb.data(), noise.thermal_angular_velocity = wb.data();
+  noise.thermal_strain = eb.data();
+  const SolveReport rep =
+      solve_mobility(mobility_, noise, {s.data(), velocity, angular_velocity}, true, options_.pcg);
+  if (!rep.converged)
+    throw std::runtime_error("the stresslet PCG of the thermal noise did not converge in " +
+                             std::to_string(rep.iterations) + " iterations");
+  CgOptions tight = options_.pcg;
+  tight.tolerance = std::min(tight.tolerance, 1e-6);
+  const double delta = 1e-3 * *std::min_element(spheres.radius, spheres.radius + n);
+  std::vector<double> dv(3 * size_t(n)), dw(3 * size_t(n));
+  random_finite_difference_drift(mobility_, box, n, spheres.x, spheres.radius, kt, delta, key,
+                                 tight, dv.data(), dw.data());
+  for (size_t q = 0; q < 3 * size_t(n); q++) velocity[q] += dv[q], angular_velocity[q] += dw[q];
 }
 
 }    // namespace fcm

@@ -108,12 +108,17 @@ class SuspensionSolver {
   const SuspensionSolution &solve(const Suspension &spheres, const ImposedFlow &flow,
                                   const NearPairs &pairs, const double *last, const double *before);
 
-  // One draw of the Brownian velocities for the configuration of the last prepare(): V and Omega (3n
-  // each) with covariance 2 kT M / dt, M the FCM mobility of forces and torques (fluctuating FCM,
-  // spectral_stokes.h). Throws std::logic_error where the plan holds stresslets or lubrication, whose
-  // thermal noise (the drifter-corrector scheme, R^L's square root) is not built yet.
-  void brownian_velocities(double two_kt_over_dt, const ThermalKey &key, double *velocity,
-                           double *angular_velocity);
+  // One draw of the Brownian velocities at the configuration of the last prepare() (spheres and box
+  // given again), V_B and Omega_B (3n each), such that x += dt V_B is the Euler-Maruyama step of the
+  // overdamped Langevin equation at kT:
+  // - without stresslets, the fluctuating-FCM draw of covariance 2 kT M / dt (M divergence free);
+  // - with them, the constrained draw of covariance 2 kT N / dt (the stresslet PCG with the draw's
+  //   strain rate, stresslet_solver.h) plus the drift kT div N by random finite differences
+  //   (thermal_drift.h, delta = 1e-3 of the smallest radius, its solves at tolerance min(tol, 1e-6)).
+  // Throws std::logic_error where the plan holds lubrication (the near-field noise is not built yet)
+  // and std::runtime_error where a PCG does not converge.
+  void brownian_velocities(const PeriodicBox &box, const Suspension &spheres, double kt, double dt,
+                           const ThermalKey &key, double *velocity, double *angular_velocity);
 
   const SolvePlan &plan() const { return plan_; }
   const FcmMobility &mobility() const { return mobility_; }
