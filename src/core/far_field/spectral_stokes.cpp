@@ -4,6 +4,7 @@
 #include "normal_rows.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <omp.h>
@@ -47,6 +48,41 @@ namespace {
   {
     nyquist = (n % 2 == 0) && (i == n / 2);
     return i <= n / 2 ? i : i - n;
+  }
+
+  // Row jk of the transposed k-space layout [y][z][x/2+1][3] on a rank whose rows start at y_begin:
+  // its global y and z indices, whether either is a Nyquist index, and the wave vector of its first
+  // point, k = 2 pi H^-T m = my ey + mz ez (k = base + mx ex along the row).
+  struct KRow {
+    int j = 0, k = 0, my = 0, mz = 0;
+    bool nyquist = false;
+    double base[3] = {0, 0, 0};
+  };
+
+  KRow k_row(ptrdiff_t jk, ptrdiff_t y_begin, int ny, int nz, const std::array<double, 3> &ey,
+             const std::array<double, 3> &ez)
+  {
+    KRow r;
+    r.j = static_cast<int>(y_begin + jk / nz), r.k = static_cast<int>(jk % nz);
+    bool ny_nyq, nz_nyq;
+    r.my = mode(r.j, ny, ny_nyq), r.mz = mode(r.k, nz, nz_nyq);
+    r.nyquist = ny_nyq || nz_nyq;
+    for (int d = 0; d < 3; d++) r.base[d] = r.my * ey[d] + r.mz * ez[d];
+    return r;
+  }
+
+  // exp(-variance |k|^2) along a row (filter holds one value per point; variance 0 leaves it alone):
+  // |base + m ex|^2 = ex2 (m + b)^2 + c0, a Gaussian in m, one gaussian_row per row
+  void row_filter(const double base[3], const std::array<double, 3> &ex, double ex2,
+                  double variance, std::vector<double> &filter)
+  {
+    if (!(variance > 0.0)) return;
+    const double b = (base[0] * ex[0] + base[1] * ex[1] + base[2] * ex[2]) / ex2;
+    const double c0 = base[0] * base[0] + base[1] * base[1] + base[2] * base[2] - b * b * ex2;
+    gaussian_row(b, 1.0, 1.0 / std::sqrt(2.0 * variance * ex2), static_cast<int>(filter.size()),
+                 filter.data());
+    const double fc = std::exp(-variance * c0);
+    for (double &v : filter) v *= fc;
   }
 }    // namespace
 
@@ -154,28 +190,16 @@ void SpectralStokes::project(const PeriodicBox &box, double mu, double filter_va
   {
     std::vector<double> filter(nxc, 1.0);    // one x row of the envelope filter
 #pragma omp for schedule(static)
-    for (ptrdiff_t jk = 0; jk < rows; jk++) {    // transposed layout [y][z][x/2+1][3]
-      const ptrdiff_t jl = jk / nz;
-      const int k = static_cast<int>(jk % nz);
-      bool ny_nyq, nz_nyq;
-      const int my = mode(static_cast<int>(y_begin_ + jl), ny, ny_nyq);
-      const int mz = mode(k, nz, nz_nyq);
-      fftw_complex *row = u + (size_t(jl) * nz + k) * nxc * 3;
-      const double base[3] = {my * ey[0] + mz * ez[0], my * ey[1] + mz * ez[1],
-                              my * ey[2] + mz * ez[2]};
-      if (filter_variance > 0.0) {
-        // |base + m e_x|^2 = ex2 (m + b)^2 + c0
-        const double b = (base[0] * ex[0] + base[1] * ex[1] + base[2] * ex[2]) / ex2;
-        const double c0 = base[0] * base[0] + base[1] * base[1] + base[2] * base[2] - b * b * ex2;
-        gaussian_row(b, 1.0, 1.0 / std::sqrt(2.0 * filter_variance * ex2), nxc, filter.data());
-        const double fc = std::exp(-filter_variance * c0);
-        for (double &v : filter) v *= fc;
-      }
+    for (ptrdiff_t jk = 0; jk < rows; jk++) {
+      const KRow kr = k_row(jk, y_begin_, ny, nz, ey, ez);
+      const double *base = kr.base;
+      fftw_complex *row = u + size_t(jk) * nxc * 3;
+      row_filter(base, ex, ex2, filter_variance, filter);
       for (int i = 0; i < nxc; i++) {
         bool nx_nyq;
         const int mx = mode(i, nx, nx_nyq);
         fftw_complex *f = row + 3 * i;
-        if (ny_nyq || nz_nyq || nx_nyq || (mx == 0 && my == 0 && mz == 0)) {
+        if (kr.nyquist || nx_nyq || (mx == 0 && kr.my == 0 && kr.mz == 0)) {
           for (int c = 0; c < 3; c++) f[c][0] = f[c][1] = 0.0;
           continue;
         }
@@ -221,25 +245,15 @@ void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double 
 #pragma omp parallel num_threads(threads_)
   {
     std::vector<double> filter(nxc, 1.0);    // exp(-k^2 sigma_f^2 / 2) along the row
-    std::vector<double> normals(
-        6 * size_t(nxc));    // the row's xi: component c at 2 c nxc (re), + nxc (im)
+    // the row's xi: component c's real parts at 2 c nxc, its imaginary parts nxc further
+    std::vector<double> normals(6 * size_t(nxc));
 #pragma omp for schedule(static)
     for (ptrdiff_t jk = 0; jk < rows; jk++) {
-      const ptrdiff_t jl = jk / nz;
-      const int k = static_cast<int>(jk % nz), j = static_cast<int>(y_begin_ + jl);
-      bool ny_nyq, nz_nyq;
-      const int my = mode(j, ny, ny_nyq);
-      const int mz = mode(k, nz, nz_nyq);
-      fftw_complex *row = u + (size_t(jl) * nz + k) * nxc * 3;
-      const double base[3] = {my * ey[0] + mz * ez[0], my * ey[1] + mz * ez[1],
-                              my * ey[2] + mz * ez[2]};
-      if (filter_variance > 0.0) {
-        const double b = (base[0] * ex[0] + base[1] * ex[1] + base[2] * ex[2]) / ex2;
-        const double c0 = base[0] * base[0] + base[1] * base[1] + base[2] * base[2] - b * b * ex2;
-        gaussian_row(b, 1.0, 1.0 / std::sqrt(filter_variance * ex2), nxc, filter.data());
-        const double fc = std::exp(-0.5 * filter_variance * c0);
-        for (double &v : filter) v *= fc;
-      }
+      const KRow kr = k_row(jk, y_begin_, ny, nz, ey, ez);
+      const double *base = kr.base;
+      const int j = kr.j, k = kr.k, my = kr.my, mz = kr.mz;
+      fftw_complex *row = u + size_t(jk) * nxc * 3;
+      row_filter(base, ex, ex2, 0.5 * filter_variance, filter);
       // the kx = 0 plane's partner of this row: -k, at global rows (ny - j) % ny, (nz - k) % nz
       const uint64_t own = uint64_t(j) * nz + k;
       const uint64_t partner = uint64_t((ny - j) % ny) * nz + (nz - k) % nz;
@@ -259,7 +273,7 @@ void SpectralStokes::thermal_velocity(const PeriodicBox &box, double mu, double 
         bool nx_nyq;
         const int mx = mode(i, nx, nx_nyq);
         fftw_complex *f = row + 3 * i;
-        if (ny_nyq || nz_nyq || nx_nyq || (mx == 0 && my == 0 && mz == 0)) {
+        if (kr.nyquist || nx_nyq || (mx == 0 && my == 0 && mz == 0)) {
           for (int c = 0; c < 3; c++) f[c][0] = f[c][1] = 0.0;
           continue;
         }
