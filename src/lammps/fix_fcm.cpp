@@ -30,6 +30,7 @@
 #include "fcm_resistance_library.h"
 
 #include "adams_bashforth.h"
+#include "brownian_measures.h"
 #include "imposed_flow.h"
 #include "neighbor_skin.h"
 #include "suspension_solver.h"
@@ -678,7 +679,8 @@ void FixFCM::check_skin()
       if (atom->mask[i] & groupbit) mine_a = std::min(mine_a, atom->radius[i]);
     MPI_Allreduce(&mine_a, &a_min, 1, MPI_DOUBLE, MPI_MIN, world);
     if (a_min < HUGE_VAL)
-      diffusivity = force->boltz * temperature / (6.0 * M_PI * options->mobility.viscosity * a_min);
+      diffusivity =
+          fcm::isolated_diffusivity(force->boltz * temperature, options->mobility.viscosity, a_min);
   }
   double needed = 0.0, brownian = 0.0;
   try {
@@ -835,12 +837,8 @@ void FixFCM::brownian_step()
       x[i][c] += dt * vb[3 * s + c];
     }
   }
-  double square = 0.0, dilute = 0.0;
-  for (int s = 0; s < n; s++) {
-    for (int c = 0; c < 3; c++) square += vb[3 * s + c] * vb[3 * s + c];
-    dilute += 6.0 * kt / (6.0 * M_PI * options->mobility.viscosity * gradius[s]);
-  }
-  vector[VECTOR_BROWNIAN] = n > 0 ? square * dt / dilute : 0.0;
+  vector[VECTOR_BROWNIAN] = fcm::brownian_diffusion_ratio(n, vb.data(), gradius.data(), kt,
+                                                          options->mobility.viscosity, dt);
   timing.seconds += platform::walltime() - start;    // its applies are in the solves' phase times
 }
 
