@@ -55,6 +55,24 @@ the input (a dump without the columns, a log without the stress columns) end wit
 is missing and exit status 2.
 
 prints D_y, D_z both ways and writes PREFIX_vacf.png, PREFIX_msd.png (and PREFIX_stress.png with --log).
+
+Long runs in parts
+------------------
+A run continued from restart files writes one dump per part, and a long run's dumps are too large to keep.
+Each part can be reduced, as soon as it is written, to the sums the estimators need (a few tens of kB)::
+
+    fcm_analysis.py PART.dump --dt DT --reduce PART.npz [--max-lag T] [--block TB] [--from-step S] [--to-step E]
+
+sums (Y(t+tau) - Y(t))^2, V(t) V(t+tau), V(t), V(t+tau) and their count over particles and the origins t of
+the frames S..E, for lags tau up to T (default half the part), in blocks of origins TB long (default T/10).
+Give each part its own frames (a continuation's dump repeats the restart step: let one part end and the
+next begin there). Then::
+
+    fcm_analysis.py PART1.npz PART2.npz ... [--groups G] [--fit-start T1] [--tl-max TC] [--gammadot G] [--log LOG]
+
+adds the parts' sums (lags stay within a part, and V's mean is over every origin) and prints D_y, D_z as
+above; with --groups G, also the standard errors of G consecutive groups of origin blocks (each group
+should be several times the longest lag; their correlation makes the errors low, if anything).
 """
 
 import argparse
@@ -195,47 +213,128 @@ def read_stress_log(log_path, fix_id="hydro", columns=None):
 
 # ----------------------------------------------------------------------------------------- statistics
 
-def vacf(vel, max_lag):
-    """rho(k) for k = 0..max_lag (eq. 79) of a (F, N) array, and <V^2>; V less its overall mean."""
-    v = vel - vel.mean()
-    c = np.array([np.mean(v[k:] * v[:len(v) - k]) for k in range(max_lag + 1)])
+def lag_sums(pos, vel, max_lag, block):
+    """The sums over particles and time origins that the estimators need, for lags k = 0..max_lag, one row
+    per block of `block` consecutive origin frames: for each component (y, z), msd[b, k] = sum (Y(t+k) -
+    Y(t))^2, vv = sum V(t) V(t+k), v0 = sum V(t), v1 = sum V(t+k), and n[b, k] the number of terms (origins
+    with t + k in the run, times particles). Sums of separate runs (parts of one run continued from restart
+    files) add: their lags stay within a part."""
+    nf, n_atoms = pos.shape[:2]
+    n_blocks = -(-nf // block)
+    out = {}
+    for name, i in COMPONENTS:
+        y, v = pos[:, :, i], vel[:, :, i]
+        sums = {key: np.zeros((n_blocks, max_lag + 1)) for key in ("msd", "vv", "v0", "v1", "n")}
+        for k in range(max_lag + 1):
+            if k >= nf:
+                break
+            d2 = ((y[k:] - y[:nf - k]) ** 2).sum(axis=1)
+            vv = (v[k:] * v[:nf - k]).sum(axis=1)
+            v0, v1 = v[:nf - k].sum(axis=1), v[k:].sum(axis=1)
+            origin_block = np.arange(nf - k) // block
+            for key, val in (("msd", d2), ("vv", vv), ("v0", v0), ("v1", v1)):
+                sums[key][:, k] = np.bincount(origin_block, weights=val, minlength=n_blocks)
+            sums["n"][:, k] = np.bincount(origin_block, minlength=n_blocks) * n_atoms
+        out[name] = sums
+    return out
+
+
+def correlations(sums):
+    """rho(k) (eq. 79, V less its mean over all origins), <V^2>, and MSD(k) (eq. 80) from lag sums (or a
+    subset of their blocks)."""
+    tot = {key: val.sum(axis=0) for key, val in sums.items()}
+    n = np.where(tot["n"] > 0, tot["n"], 1.0)
+    m = tot["v0"][0] / n[0]
+    c = (tot["vv"] - m * (tot["v0"] + tot["v1"]) + m * m * tot["n"]) / n
+    msd_k = tot["msd"] / n
     if c[0] == 0.0:    # particles that never move (a frozen type): no correlation to normalise, D = 0
-        return np.zeros_like(c), 0.0
-    return c / c[0], c[0]
+        return np.zeros_like(c), 0.0, msd_k
+    return c / c[0], c[0], msd_k
 
 
-def msd(pos, max_lag):
-    """<(Y(t+k) - Y(t))^2> for k = 0..max_lag of a (F, N) array, averaged over particles and origins."""
-    return np.array([0.0] + [np.mean((pos[k:] - pos[:len(pos) - k]) ** 2) for k in range(1, max_lag + 1)])
+def diffusivities(tau, rho, v2, m, t1, t2, tc):
+    """D (VACF) = <V^2> int_0^tc rho (eq. 83, 84) and D (MSD) = half the slope of MSD over [t1, t2]
+    (eq. 82), as a dict with T_L, the fit (t1, t2, slope, intercept) and tc."""
+    h = tau[1] - tau[0]
+    kc = max(1, int(round(tc / h)))
+    t_l = np.trapz(rho[:kc + 1], tau[:kc + 1])
+    sel = (tau >= t1 - 1e-12 * h) & (tau <= t2 + 1e-12 * h)
+    if sel.sum() < 2:
+        sel = tau > 0
+    slope, icpt = np.polyfit(tau[sel], m[sel], 1)
+    return dict(rho=rho, msd=m, v2=v2, T_L=t_l, D_vacf=v2 * t_l, D_msd=slope / 2.0,
+                fit=(tau[sel][0], tau[sel][-1], slope, icpt), tc=tau[kc])
 
 
-def analyse(steps, pos, vel, dt, fit_start=None, fit_end=None, tl_max=None):
-    """Dict per component ('y', 'z') with tau, rho, msd, v2, T_L, D_vacf, D_msd, fit (t1, t2, slope, icpt)."""
-    if len(steps) < 5:
-        raise ValueError("need at least 5 frames")
-    dsteps = np.diff(steps)
-    if np.any(dsteps != dsteps[0]):
-        raise ValueError("frames are not equally spaced in steps")
-    h = dsteps[0] * dt
-    max_lag = (len(steps) - 1) // 2
+def analyse_sums(sums, h, fit_start=None, fit_end=None, tl_max=None, groups=0):
+    """Dict per component ('y', 'z') as `diffusivities` gives it, from lag sums with frame spacing h. The
+    windows default to tc = t1 = 0.2 and t2 = 1.0 of the longest lag. With groups > 1, the blocks are also
+    split into that many consecutive groups, and D_vacf_err, D_msd_err are the standard errors of the
+    groups' estimates (block averaging: each group should be much longer than the longest lag)."""
+    max_lag = sums["y"]["n"].shape[1] - 1
     tau = h * np.arange(max_lag + 1)
     t_end = tau[-1]
     t1 = 0.2 * t_end if fit_start is None else fit_start
     t2 = t_end if fit_end is None else min(fit_end, t_end)
     tc = t1 if tl_max is None else min(tl_max, t_end)
     out = {"tau": tau}
-    for name, i in COMPONENTS:
-        rho, v2 = vacf(vel[:, :, i], max_lag)
-        m = msd(pos[:, :, i], max_lag)
-        kc = max(1, int(round(tc / h)))
-        t_l = np.trapz(rho[:kc + 1], tau[:kc + 1])
-        sel = (tau >= t1 - 1e-12 * h) & (tau <= t2 + 1e-12 * h)
-        if sel.sum() < 2:
-            sel = tau > 0
-        slope, icpt = np.polyfit(tau[sel], m[sel], 1)
-        out[name] = dict(rho=rho, msd=m, v2=v2, T_L=t_l, D_vacf=v2 * t_l, D_msd=slope / 2.0,
-                         fit=(tau[sel][0], tau[sel][-1], slope, icpt), tc=tau[kc])
+    for name, _ in COMPONENTS:
+        s = sums[name]
+        out[name] = diffusivities(tau, *correlations(s), t1, t2, tc)
+        if groups > 1:
+            parts = np.array_split(np.arange(s["n"].shape[0]), groups)
+            est = np.array([[diffusivities(tau, *correlations({k: v[g] for k, v in s.items()}), t1, t2, tc)[d]
+                             for d in ("D_vacf", "D_msd")] for g in parts])
+            err = est.std(axis=0, ddof=1) / np.sqrt(len(parts))
+            out[name].update(D_vacf_err=err[0], D_msd_err=err[1], groups=len(parts))
     return out
+
+
+def analyse(steps, pos, vel, dt, fit_start=None, fit_end=None, tl_max=None):
+    """Dict per component ('y', 'z') with tau, rho, msd, v2, T_L, D_vacf, D_msd, fit (t1, t2, slope, icpt),
+    for the frames of one run: lags up to half the run."""
+    if len(steps) < 5:
+        raise ValueError("need at least 5 frames")
+    dsteps = np.diff(steps)
+    if np.any(dsteps != dsteps[0]):
+        raise ValueError("frames are not equally spaced in steps")
+    sums = lag_sums(pos, vel, (len(steps) - 1) // 2, len(steps))
+    return analyse_sums(sums, dsteps[0] * dt, fit_start, fit_end, tl_max)
+
+
+def save_lag_sums(path, steps, pos, vel, dt, a, max_lag, block):
+    """A run's (or one part's) lag sums in a compressed .npz, a few hundred kB however long the part."""
+    dsteps = np.diff(steps)
+    if len(steps) < 2 or np.any(dsteps != dsteps[0]):
+        raise ValueError("frames are not equally spaced in steps")
+    sums = lag_sums(pos, vel, max_lag, block)
+    np.savez_compressed(path, first_step=steps[0], last_step=steps[-1], dstep=dsteps[0], dt=dt, a=a,
+                        n_atoms=pos.shape[1], block=block,
+                        **{f"{name}_{key}": val for name, s in sums.items() for key, val in s.items()})
+
+
+def load_lag_sums(paths):
+    """(sums, h, a, summary) of parts saved by save_lag_sums, their blocks in the order given; the parts
+    must have the same frame spacing, timestep, atom count and lag range."""
+    sums, meta = None, None
+    spans = []
+    for path in paths:
+        z = np.load(path)
+        this = tuple(float(z[k]) for k in ("dstep", "dt", "n_atoms")) + (z["y_n"].shape[1],)
+        if meta is None:
+            meta = this
+        elif this != meta:
+            raise ValueError(f"{path}: frame spacing, timestep, atoms or lags (dstep, dt, N, lags) {this} differ "
+                             f"from the first part's {meta}")
+        part = {name: {key: z[f"{name}_{key}"] for key in ("msd", "vv", "v0", "v1", "n")} for name, _ in COMPONENTS}
+        if sums is None:
+            sums = part
+        else:
+            sums = {name: {key: np.vstack([sums[name][key], part[name][key]]) for key in part[name]}
+                    for name in part}
+        spans.append((int(z["first_step"]), int(z["last_step"])))
+        a = float(z["a"])
+    return sums, meta[0] * meta[1], a, spans
 
 
 # ---------------------------------------------------------------------------------------------- plots
@@ -339,7 +438,8 @@ def plot_stress(steps, stress, dt, path, columns=None):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("dump")
+    p.add_argument("inputs", nargs="+", metavar="DUMP | PART.npz",
+                   help="one dump, or the lag sums of a run's parts (written with --reduce), in order")
     p.add_argument("--log", help="LAMMPS log with thermo columns f_<fix>[11..16] (total particle stress)")
     p.add_argument("--radius", type=float, help="a of eq. 80 (default: mean radius column of the dump, else 1)")
     p.add_argument("--out", default="fcm", help="prefix of the PNGs (default fcm)")
@@ -353,40 +453,80 @@ def main(argv=None):
                    help="the log's six stress columns, xx yy zz xy xz yz (default f_<fix-id>[11..16], the "
                         "total particle stress; f_<fix-id>[3..8] is its stresslet part alone)")
     p.add_argument("--type", help="analyse the atoms of this type only (e.g. one size of a polydisperse run)")
+    p.add_argument("--reduce", metavar="PART.npz",
+                   help="write the dump's lag sums to PART.npz instead of analysing it (a part of a long run)")
+    p.add_argument("--max-lag", type=float, help="with --reduce: the longest lag (time units; default half the run)")
+    p.add_argument("--block", type=float,
+                   help="with --reduce: time origins are summed in blocks this long (default a tenth of --max-lag)")
+    p.add_argument("--from-step", type=int, help="with --reduce: the first frame's step (default the dump's first)")
+    p.add_argument("--to-step", type=int, help="with --reduce: the last frame's step (default the dump's last)")
+    p.add_argument("--groups", type=int, default=0,
+                   help="with parts: standard errors from this many consecutive groups of origin blocks")
     args = p.parse_args(argv)
     try:
-        return analyse_files(args)
+        if args.inputs[0].endswith(".npz"):
+            return analyse_parts(args)
+        if len(args.inputs) != 1:
+            raise ValueError("give one dump, or only .npz parts")
+        return reduce_file(args) if args.reduce else analyse_files(args)
     except (ValueError, OSError) as e:
         print(f"fcm_analysis: error: {e}", file=sys.stderr)
         return 2
 
 
-def analyse_files(args):
+def timestep(args):
     dt = args.dt
     if dt is None and args.log:
         dt = log_timestep(args.log)
-    if dt is None:
-        dt = 0.005
-    a = args.radius
-    if a is None:
-        rad = read_radius(args.dump, args.type)
-        a = float(np.mean(rad)) if rad is not None else 1.0
+    return 0.005 if dt is None else dt
 
-    steps, pos, vel, boxes = read_trajectory(args.dump, args.type)
-    res = analyse(steps, pos, vel, dt, args.fit_start, args.fit_end, args.tl_max)
-    if args.tl_max is None or args.fit_start is None:
-        print(f"note: default windows: T_L integrates rho to t = {res['y']['tc']:.4g} and the MSD fit starts "
-              f"there, a fifth of the longest lag {res['tau'][-1]:.4g}; set --tl-max and --fit-start "
-              "where rho has decayed and the MSD is linear (see the VACF and MSD figures)", file=sys.stderr)
-    print(f"frames {len(steps)}  atoms {pos.shape[1]}  dt {dt:g}  a {a:g}")
+
+def radius(args, dump):
+    if args.radius is not None:
+        return args.radius
+    rad = read_radius(dump, args.type)
+    return float(np.mean(rad)) if rad is not None else 1.0
+
+
+def print_diffusivities(res, a, gammadot):
     for name, _ in COMPONENTS:
         r = res[name]
         line = (f"D_{name}  VACF {r['D_vacf']:.6g}  MSD {r['D_msd']:.6g}  "
                 f"(<V_{name}^2> {r['v2']:.6g}, T_L {r['T_L']:.6g})")
-        if args.gammadot:
-            g = args.gammadot * a * a
+        if "D_vacf_err" in r:
+            line += f"  +- {r['D_vacf_err']:.3g} / {r['D_msd_err']:.3g} ({r['groups']} groups)"
+        if gammadot:
+            g = gammadot * a * a
             line += f"  normalised: VACF {r['D_vacf'] / g:.4g}  MSD {r['D_msd'] / g:.4g}"
+            if "D_vacf_err" in r:
+                line += f"  +- {r['D_vacf_err'] / g:.2g} / {r['D_msd_err'] / g:.2g}"
         print(line)
+
+
+def print_stress(args, dt, written):
+    s_steps, stress = read_stress_log(args.log, args.fix_id, args.stress_columns)
+    plot_stress(s_steps, stress, dt, f"{args.out}_stress.png", args.stress_columns)
+    written.append(f"{args.out}_stress.png")
+    what = "columns " + " ".join(args.stress_columns) if args.stress_columns else "total particle stress"
+    print(f"mean bulk stress ({what}; xx yy zz xy xz yz): " + " ".join(f"{v:.6g}" for v in stress.mean(axis=0)))
+
+
+def default_windows_note(res, args):
+    if args.tl_max is None or args.fit_start is None:
+        print(f"note: default windows: T_L integrates rho to t = {res['y']['tc']:.4g} and the MSD fit starts "
+              f"there, a fifth of the longest lag {res['tau'][-1]:.4g}; set --tl-max and --fit-start "
+              "where rho has decayed and the MSD is linear (see the VACF and MSD figures)", file=sys.stderr)
+
+
+def analyse_files(args):
+    dump = args.inputs[0]
+    dt = timestep(args)
+    a = radius(args, dump)
+    steps, pos, vel, boxes = read_trajectory(dump, args.type)
+    res = analyse(steps, pos, vel, dt, args.fit_start, args.fit_end, args.tl_max)
+    default_windows_note(res, args)
+    print(f"frames {len(steps)}  atoms {pos.shape[1]}  dt {dt:g}  a {a:g}")
+    print_diffusivities(res, a, args.gammadot)
     plot_vacf(res, f"{args.out}_vacf.png")
     plot_msd(res, a, f"{args.out}_msd.png")
     edges, g = pair_distribution_xy(pos, boxes, a)
@@ -394,12 +534,49 @@ def analyse_files(args):
     print(f"g(x, y) over |x|, |y| < 4 a, |z| < a: mean {g.mean():.4f}, max {g.max():.4f}")
     written = [f"{args.out}_vacf.png", f"{args.out}_msd.png", f"{args.out}_gxy.png"]
     if args.log:
-        s_steps, stress = read_stress_log(args.log, args.fix_id, args.stress_columns)
-        plot_stress(s_steps, stress, dt, f"{args.out}_stress.png", args.stress_columns)
-        written.append(f"{args.out}_stress.png")
-        what = "columns " + " ".join(args.stress_columns) if args.stress_columns else "total particle stress"
-        print(f"mean bulk stress ({what}; xx yy zz xy xz yz): "
-              + " ".join(f"{v:.6g}" for v in stress.mean(axis=0)))
+        print_stress(args, dt, written)
+    print("wrote " + " ".join(written))
+    return 0
+
+
+def reduce_file(args):
+    dump = args.inputs[0]
+    dt = timestep(args)
+    steps, pos, vel, _ = read_trajectory(dump, args.type)
+    keep = np.ones(len(steps), dtype=bool)
+    if args.from_step is not None:
+        keep &= steps >= args.from_step
+    if args.to_step is not None:
+        keep &= steps <= args.to_step
+    steps, pos, vel = steps[keep], pos[keep], vel[keep]
+    if len(steps) < 5:
+        raise ValueError(f"{dump}: fewer than 5 frames in the steps asked for")
+    h = (steps[1] - steps[0]) * dt
+    max_lag = (len(steps) - 1) // 2 if args.max_lag is None else int(round(args.max_lag / h))
+    if not 1 <= max_lag < len(steps):
+        raise ValueError(f"--max-lag {args.max_lag} is {max_lag} frames of {h:g}; the part has {len(steps)}")
+    block = max(1, int(round((args.block if args.block else 0.1 * max_lag * h) / h)))
+    save_lag_sums(args.reduce, steps, pos, vel, dt, radius(args, dump), max_lag, block)
+    print(f"wrote {args.reduce}: steps {steps[0]}-{steps[-1]}, {len(steps)} frames of {h:g}, lags to "
+          f"{max_lag * h:g}, origin blocks of {block * h:g}, {pos.shape[1]} atoms")
+    return 0
+
+
+def analyse_parts(args):
+    if not all(x.endswith(".npz") for x in args.inputs):
+        raise ValueError("give one dump, or only .npz parts")
+    sums, h, a, spans = load_lag_sums(args.inputs)
+    if args.radius is not None:
+        a = args.radius
+    res = analyse_sums(sums, h, args.fit_start, args.fit_end, args.tl_max, args.groups)
+    default_windows_note(res, args)
+    print("parts " + " ".join(f"{s}-{e}" for s, e in spans) + f"  frame spacing {h:g}  a {a:g}")
+    print_diffusivities(res, a, args.gammadot)
+    plot_vacf(res, f"{args.out}_vacf.png")
+    plot_msd(res, a, f"{args.out}_msd.png")
+    written = [f"{args.out}_vacf.png", f"{args.out}_msd.png"]
+    if args.log:
+        print_stress(args, timestep(args), written)
     print("wrote " + " ".join(written))
     return 0
 

@@ -212,6 +212,98 @@ class Synthetic(unittest.TestCase):
             self.assertEqual(parse_d(two)[name], (0.0, 0.0))
 
 
+def estimate_parts(parts, h, max_lag):
+    """The same estimators over the parts of one run (lists of frames, a part's last frame repeated as the
+    next one's first, as a continuation from a restart file writes it): pairs of frames within a part only,
+    V less its mean over every frame of every part, the tool's default windows on lags up to max_lag."""
+    kc = max(1, int(round(0.2 * max_lag)))
+    n = len(parts[0][0])
+    out = {}
+    for name, ip, iv in (("y", 0, 2), ("z", 1, 3)):
+        vals = [row[iv] for frames in parts for fr in frames for row in fr]
+        mean = sum(vals) / len(vals)
+        c, msds = [], []
+        for k in range(max_lag + 1):
+            acc_v = acc_m = 0.0
+            count = 0
+            for frames in parts:
+                for f in range(len(frames) - k):
+                    acc_v += sum((a[iv] - mean) * (b[iv] - mean) for a, b in zip(frames[f], frames[f + k]))
+                    acc_m += sum((a[ip] - b[ip]) ** 2 for a, b in zip(frames[f + k], frames[f]))
+                    count += n
+            c.append(acc_v / count)
+            msds.append(acc_m / count)
+        rho = [ck / c[0] for ck in c[:kc + 1]]
+        t_l = h * (sum(rho) - 0.5 * (rho[0] + rho[-1]))
+        taus = [k * h for k in range(kc, max_lag + 1)]
+        mm, tm = sum(msds[kc:]) / len(taus), sum(taus) / len(taus)
+        slope = (sum((t - tm) * (m - mm) for t, m in zip(taus, msds[kc:])) / sum((t - tm) ** 2 for t in taus))
+        out[name] = dict(D_vacf=c[0] * t_l, D_msd=slope / 2.0, v2=c[0], T_L=t_l)
+    return out
+
+
+def split_dump(path, first, last, out):
+    """Frames first..last (inclusive) of a dump written by write_synthetic, to another file."""
+    with open(path) as fh:
+        snaps = fh.read().split("ITEM: TIMESTEP")[1:]
+    with open(out, "w") as fh:
+        fh.write("".join("ITEM: TIMESTEP" + s for s in snaps[first:last + 1]))
+
+
+class Parts(unittest.TestCase):
+    def test_parts_against_a_second_implementation(self):
+        # one OU run of 20 spheres, 161 frames, cut in two parts that share frame 80 (a run continued from a
+        # restart file): each part's lag sums (--reduce, lags to 10 frames) and their combination against
+        # the estimators written out here over the pairs within each part; bound 1e-4 as above
+        need_tool()
+        work = tempfile.mkdtemp(prefix="fcmana-")
+        path = os.path.join(work, "run.dump")
+        write_synthetic(path, seed=31, np_=20, nf=161)
+        split_dump(path, 0, 80, os.path.join(work, "p1.dump"))
+        split_dump(path, 80, 160, os.path.join(work, "p2.dump"))
+        for k in (1, 2):
+            out = run_tool([f"p{k}.dump", "--dt", str(H), "--reduce", f"p{k}.npz", "--max-lag", str(10 * H)], work)
+            self.assertIn("81 frames", out)
+        out = run_tool(["p1.npz", "p2.npz", "--out", "parts"], work)
+        frames = read_frames(path)
+        want = estimate_parts([frames[:81], frames[80:]], H, 10)
+        got = parse_stats(out)
+        for name in ("y", "z"):
+            for key in ("v2", "T_L", "D_vacf", "D_msd"):
+                print(f"{key}_{name}: parts {got[name][key]:.6g}, written out here {want[name][key]:.6g}")
+                self.assertAlmostEqual(got[name][key] / want[name][key], 1.0, delta=1e-4, msg=f"{key}_{name}")
+        self.assertIn("parts 0-80 80-160", out)
+
+    def test_parts_error_bars_cover_the_known_diffusivity(self):
+        # the long OU run in two parts, lags to 25 T (tc 5 T, MSD fit over 5-25 T), errors from 10 groups of
+        # origins (each 12.5 T, half the longest lag: the groups' estimates are correlated, so the error is
+        # an underestimate, if anything): D within 4 of its standard errors of D_TRUE, and the errors
+        # nonzero; the parts must agree in frame spacing (a third part with another --dt is refused)
+        need_tool()
+        work = tempfile.mkdtemp(prefix="fcmana-")
+        path = os.path.join(work, "run.dump")
+        write_synthetic(path, seed=77)
+        split_dump(path, 0, 500, os.path.join(work, "p1.dump"))
+        split_dump(path, 500, 1000, os.path.join(work, "p2.dump"))
+        for k in (1, 2):
+            run_tool([f"p{k}.dump", "--dt", str(H), "--reduce", f"p{k}.npz", "--max-lag", str(100 * H),
+                      "--block", str(25 * H)], work)
+        out = run_tool(["p1.npz", "p2.npz", "--groups", "10", "--out", "err"], work)
+        print(out)
+        for name in ("y", "z"):
+            m = re.search(rf"^D_{name}\s+VACF\s+(\S+)\s+MSD\s+(\S+).*\+-\s+(\S+)\s+/\s+(\S+)\s+\(10 groups\)",
+                          out, re.M)
+            d_vacf, d_msd, e_vacf, e_msd = map(float, m.groups())
+            self.assertGreater(e_vacf, 0.0)
+            self.assertGreater(e_msd, 0.0)
+            self.assertLess(abs(d_vacf - D_TRUE), 4 * e_vacf, f"D_{name} VACF {d_vacf} +- {e_vacf}")
+            self.assertLess(abs(d_msd - D_TRUE), 4 * e_msd, f"D_{name} MSD {d_msd} +- {e_msd}")
+        run_tool(["p2.dump", "--dt", str(2 * H), "--reduce", "p3.npz", "--max-lag", str(200 * H)], work)
+        proc = subprocess.run([PY, TOOL, "p1.npz", "p3.npz"], cwd=work, capture_output=True, text=True)
+        self.assertEqual(proc.returncode, 2)
+        self.assertIn("differ from the first part", proc.stderr)
+
+
 class Messages(unittest.TestCase):
     def test_missing_stress_columns_and_named_ones(self):
         # a log whose stress columns are not f_hydro[11..16]: a message naming what is there (no traceback),
