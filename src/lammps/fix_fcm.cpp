@@ -93,9 +93,9 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), options(new fcm::SuspensionOptions), near_field(nullptr),
     lubrication_gap_floor(0.0), mu_user(0.0), order(AB4), guard_flag(1), guard_order(AB4),
     warned_stiffness(false), warned_preconditioner(false), warned_clipped_noise(false),
-    converge_error(0), temperature(0.0), seed(0), flow_flag(0), state(nullptr), nhistory(0),
-    history_dt(0.0), restored(false), setup_logged(false), virial(nullptr), warned_skin(false),
-    deform_fix(nullptr), advance_deferred(false)
+    converge_error(0), temperature(0.0), seed(0), brownian_stress_flag(1), flow_flag(0),
+    state(nullptr), nhistory(0), history_dt(0.0), restored(false), setup_logged(false),
+    virial(nullptr), warned_skin(false), deform_fix(nullptr), advance_deferred(false)
 {
   time_integrate = 1;
   vector_flag = 1;
@@ -185,6 +185,10 @@ FixFCM::FixFCM(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "stresslet") {
       need(1, "stresslet");
       options->stresslets = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "brownian_stress") {
+      need(1, "brownian_stress");
+      brownian_stress_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else if (key == "temp") {
       need(1, "temp");
@@ -817,11 +821,13 @@ void FixFCM::brownian_step()
   const double kt = force->boltz * temperature, dt = update->dt;
   const int n = static_cast<int>(gradius.size());
   std::vector<double> vb(3 * size_t(n)), wb(3 * size_t(n));
+  const bool stress = brownian_stress_flag && solver->plan().stresslets;
+  std::vector<double> sb(stress ? 5 * size_t(n) : 0);
   const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
   try {
     const fcm::SolveReport cost = solver->brownian_velocities(
         periodic_box(), spheres, kt, dt, {uint32_t(seed), uint64_t(update->ntimestep)}, vb.data(),
-        wb.data());
+        wb.data(), stress ? sb.data() : nullptr);
     timing.brownian_iterations += cost.iterations;
     timing.brownian_applies += cost.applies;
   } catch (std::exception &e) {
@@ -848,7 +854,40 @@ void FixFCM::brownian_step()
   }
   vector[VECTOR_BROWNIAN] = fcm::brownian_diffusion_ratio(n, vb.data(), gradius.data(), kt,
                                                           options->mobility.viscosity, dt);
+  if (stress) add_brownian_stress(sb.data(), kt);
   timing.seconds += platform::walltime() - start;    // its applies are in the solves' phase times
+}
+
+/* ----------------------------------------------------------------------
+   the Brownian stress of the step (Brady 1993), added to the per-atom stresslets, to their bulk sum
+   (vector 3-8) and to the total particle stress (vector 11-16), which also takes the osmotic -n kT I:
+   sigma^p = -n kT I + n <S^H + S^B> - (1/V) sum r F^P. S^B is one random finite difference per step
+   (fcm::SuspensionSolver::brownian_velocities): its mean over steps is kT div_q of the stresslets per
+   unit force, which at equilibrium cancels the mean stresslet of the interparticle forces.
+------------------------------------------------------------------------- */
+
+void FixFCM::add_brownian_stress(const double *sb, double kt)
+{
+  const int n = static_cast<int>(gradius.size());
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int s = local_index[i];
+    if (s < 0) continue;
+    double v[6];
+    fcm::basis_to_voigt(sb + 5 * s, v);
+    for (int q = 0; q < 6; q++) state[i][COL_STRESS + q] += v[q];
+  }
+  double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int s = 0; s < n; s++) {
+    double v[6];
+    fcm::basis_to_voigt(sb + 5 * s, v);
+    for (int q = 0; q < 6; q++) sum[q] += v[q];
+  }
+  const double volume = domain->xprd * domain->yprd * domain->zprd;
+  for (int q = 0; q < 6; q++) {
+    const double bulk = force->nktv2p * sum[q] / volume;
+    vector[VECTOR_STRESSLET + q] += bulk;
+    vector[VECTOR_TOTAL + q] += bulk - (q < 3 ? force->nktv2p * n * kt / volume : 0.0);
+  }
 }
 
 double FixFCM::compute_vector(int i)

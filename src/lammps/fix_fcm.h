@@ -96,12 +96,13 @@ class FixFCM : public Fix {
   int converge_error;            // 1: a PCG that does not converge is an error, 0: a warning
   double temperature;            // temp keyword: Brownian motion at kT = boltz T (0: none)
   int seed;                      // seed keyword: the thermal noise's key with the step number
-  int flow_flag;                 // user gave a constant velocity gradient
-  double flow[9];                // g_ij row-major, u_inf_i = g_ij x_j
-  double **state;                // NSTATE columns per atom
-  int nhistory;                  // valid entries of the velocity history
-  double history_dt;             // time step the history was built with
-  bool restored;                 // state came from a restart file: the first setup keeps it
+  int brownian_stress_flag;    // add the Brownian stress kT div (stresslets per force) to the stress
+  int flow_flag;               // user gave a constant velocity gradient
+  double flow[9];              // g_ij row-major, u_inf_i = g_ij x_j
+  double **state;              // NSTATE columns per atom
+  int nhistory;                // valid entries of the velocity history
+  double history_dt;           // time step the history was built with
+  bool restored;               // state came from a restart file: the first setup keeps it
   bool setup_logged;
   double vector[NVECTOR];
   std::string id_virial;    // the internal compute pressure NULL virial (the fix's ID + "_virial")
@@ -143,6 +144,7 @@ class FixFCM : public Fix {
   void log_timing() const;
   void push_history(bool overwrite_newest);
   void brownian_step();
+  void add_brownian_stress(const double *sb, double kt);
   fcm::PeriodicBox periodic_box() const;
   void advance_box();
 };

@@ -2,7 +2,8 @@
 // against the lubricated mobility N = (N_ff^-1 + L)^-1 of the same solver's deterministic solves. The
 // fluctuation-dissipation theorem Cov(V, Omega) = 2 kT N / dt; the drift's random finite difference
 // against the derivative tensor of N; the pairs' Brownian forces of covariance 2 kT R^L / dt, with the
-// indefinite part of an unequal pair's block left out; the same draw on any number of ranks.
+// indefinite part of an unequal pair's block left out; the same draw on any number of ranks; the Brownian
+// stresslets against the random finite difference of the stresslets of deterministic solves.
 
 #include "mobility_fixture.h"
 
@@ -310,4 +311,82 @@ TEST(BrownianSolver, WithoutPairsTheDriftIsTheRandomFiniteDifferenceOfN)
   std::printf("[ thermal ] stresslet drift, applies' differences against the solves': worst "
               "difference %.1e of the largest %.3g\n",
               worst / scale, scale);
+}
+
+namespace {
+
+// The stresslets (5n) of the forces f (3n; no torques) at positions x, from a deterministic solve of
+// solver, with the near pairs of x (lubricated) or none.
+std::vector<double> stresslets_of(fcm::SuspensionSolver &solver, const Chain &c,
+                                  const std::vector<double> &x, const std::vector<double> &f,
+                                  bool lubricated)
+{
+  const int n = c.n();
+  std::vector<double> ft(f);
+  ft.resize(6 * n, 0.0);
+  Suspension s;
+  s.x = x, s.radius = c.radius;
+  const fcm::NearPairs pairs = lubricated ? pairs_within(s, c.box, 2.0 * 2.8) : fcm::NearPairs();
+  const fcm::Suspension spheres{n, x.data(), c.radius.data(), ft.data(), ft.data() + 3 * n};
+  solver.prepare(c.box, spheres, fcm::ImposedFlow(), pairs);
+  std::vector<double> last(11 * n, 0.0), before(11 * n, NAN);
+  const fcm::SuspensionSolution &sol =
+      solver.solve(spheres, fcm::ImposedFlow(), pairs, last.data(), before.data());
+  EXPECT_TRUE(sol.report.converged);
+  return sol.stresslet;
+}
+
+// Brownian stresslets S^B of 3 draws against kT [S(q + delta W / 2; W) - S(q - delta W / 2; W)] /
+// delta of deterministic solves (delta = 1e-4, tolerance 1e-11), W each draw's drift direction; the
+// largest difference relative to the largest S^B, which is returned in scale
+double brownian_stress_difference(fcm::SuspensionSolver &solver, const Chain &c, bool lubricated,
+                                  double &scale)
+{
+  const int n = c.n();
+  const double kt = 0.7, delta = 1e-4;
+  double worst = 0.0;
+  scale = 0.0;
+  std::vector<double> dir(3 * n), vw(6 * n), sb(5 * n), zero(6 * n, 0.0);
+  for (uint64_t k = 0; k < 3; k++) {
+    stresslets_of(solver, c, c.x, zero, lubricated);
+    const fcm::Suspension spheres{n, c.x.data(), c.radius.data(), zero.data(), zero.data() + 3 * n};
+    solver.brownian_velocities(c.box, spheres, kt, 1.0, {21u, k}, vw.data(), vw.data() + 3 * n,
+                               sb.data());
+    fcm::thermal_drift_direction(n, {21u, k}, dir.data());
+    std::vector<double> plus(c.x), minus(c.x);
+    for (int q = 0; q < 3 * n; q++)
+      plus[q] += 0.5 * delta * dir[q], minus[q] -= 0.5 * delta * dir[q];
+    const std::vector<double> sp = stresslets_of(solver, c, plus, dir, lubricated);
+    const std::vector<double> sm = stresslets_of(solver, c, minus, dir, lubricated);
+    for (int q = 0; q < 5 * n; q++) {
+      const double ref = kt * (sp[q] - sm[q]) / delta;
+      worst = std::max(worst, std::abs(sb[q] - ref));
+      scale = std::max(scale, std::abs(ref));
+    }
+  }
+  return worst / scale;
+}
+
+}    // namespace
+
+TEST(BrownianLubrication, BrownianStressIsKtTheDivergenceOfTheStressletsPerForce)
+{
+  // S^B = kT div_q S(q; .) (Brady 1993, in the signs of eq. 68's stresslets on the fluid), by the random
+  // finite difference kT D_W S(q; W):
+  // three spheres with two lubricated pairs (gaps 0.2 a and 0.35 a), and the same spheres' far field
+  // alone (stresslets, no pairs).
+  const Chain c = chain(0.2, 0.35);
+  Solver lub(MPI_COMM_SELF, 1e-11, true);
+  double scale_lub = 0.0, scale_ff = 0.0;
+  const double lubricated = brownian_stress_difference(lub.solver, c, true, scale_lub);
+  fcm::SuspensionSolver far(MPI_COMM_SELF, Solver::suspension_options(1e-11, true));
+  const double far_field = brownian_stress_difference(far, c, false, scale_ff);
+  EXPECT_GT(scale_lub, 1e-3);
+  EXPECT_GT(scale_ff, 1e-3);
+  EXPECT_LT(lubricated, 1e-4);
+  EXPECT_LT(far_field, 1e-4);
+  std::printf(
+      "[ thermal ] Brownian stresslets against differences of the solves' stresslets: worst "
+      "difference %.1e of the largest %.3g (lubricated), %.1e of %.3g (far field)\n",
+      lubricated, scale_lub, far_field, scale_ff);
 }

@@ -8,6 +8,8 @@
 2. The same seed gives the same trajectory on 1, 2 and 3 ranks, with and without stresslets and with
    lubrication, and a new seed another one.
 3. temp 0 is the deterministic run, bit for bit; bad keywords are refused clearly.
+   The Brownian stress: brownian_stress yes moves the spheres as no does and changes the stresses alone;
+   an isolated sphere's particle stress is the osmotic -n kT I.
 4. Beside fix gravity a sphere settles at m g times the periodic mobility on average."""
 
 import math
@@ -78,7 +80,8 @@ def lattice(dx):
 FEW_LUBRICATED = (FEW.replace("{spheres}", lattice(2.6))
                   .replace("pair_style soft 2.4\npair_coeff * * 2.0",
                            "pair_style fcm/lub 2.8 contact exp 0.1 100\npair_coeff * *")
-                  .replace("dump d all", "thermo_style custom step f_hydro[10]\nthermo 1\ndump d all"))
+                  .replace("dump d all", "thermo_style custom step f_hydro[10] f_hydro[6] f_hydro[11] f_hydro[14]\n"
+                           "thermo_modify format float %.17g\nthermo 1\ndump d all"))
 FEW = FEW.replace("{spheres}", lattice(3.3))
 
 
@@ -132,6 +135,22 @@ class OneSphere(unittest.TestCase):
         print(f"[ brownian ] fix gravity: mean settling velocity {mean:.4f} against m g mu = {expect:.4f} "
               f"(standard error {se:.4f}, {len(rows)} steps)")
 
+    def test_an_isolated_sphere_has_the_osmotic_stress_alone(self):
+        # one sphere with stresslets: its stresslet does not depend on where it is (but through the grid's
+        # discretisation, 1e-5 of -n kT here), so S^B = 0, and the total particle stress is -n kT I
+        # (n = 1 / L^3); without the Brownian stress, 0
+        script = (ONE_SPHERE.replace("{steps}", "5").replace("{stresslet}", "yes")
+                  .replace("f_hydro[19]", "f_hydro[19] f_hydro[6] f_hydro[11] f_hydro[12] f_hydro[13] f_hydro[14]"))
+        rows = run_lmp(script).thermo()[1:]
+        osmotic = -KT / L**3
+        for r in rows:
+            for k in ("f_hydro[11]", "f_hydro[12]", "f_hydro[13]"):
+                self.assertAlmostEqual(r[k] / osmotic, 1.0, delta=1e-4)
+            self.assertLess(abs(r["f_hydro[14]"]), 1e-4 * abs(osmotic))
+            self.assertLess(abs(r["f_hydro[6]"]), 1e-4 * abs(osmotic))
+        rows = run_lmp(script.replace("integrator euler", "brownian_stress no integrator euler")).thermo()[1:]
+        self.assertTrue(all(abs(r["f_hydro[11]"]) < 1e-9 * abs(osmotic) for r in rows))
+
 
 class Decomposition(unittest.TestCase):
     def final(self, thermal, nprocs):
@@ -159,11 +178,31 @@ class Decomposition(unittest.TestCase):
         run, one = lubricated(1)
         self.assertGreater(min(r["f_hydro[10]"] for r in run.thermo()), 0)    # lubricated pairs
         for nprocs in (2, 3):
-            _, other = lubricated(nprocs)
+            other_run, other = lubricated(nprocs)
             worst = max(abs(p[key] - q[key]) for p, q in zip(one, other) for key in ("x", "y", "z", "vx"))
             self.assertLess(worst, 1e-8, f"{nprocs} ranks, lubricated")
+            # the stresses with the Brownian stress, too
+            stress = max(abs(p[k] - q[k]) for p, q in zip(run.thermo(), other_run.thermo())
+                         for k in ("f_hydro[6]", "f_hydro[11]", "f_hydro[14]"))
+            self.assertLess(stress, 1e-8, f"{nprocs} ranks, lubricated, stress")
             print(f"[ brownian ] lubricated ({min(r['f_hydro[10]'] for r in run.thermo()):.0f} or more pairs): "
-                  f"{nprocs} ranks against 1, largest difference {worst:.1e}")
+                  f"{nprocs} ranks against 1, largest difference {worst:.1e} (positions, velocities), "
+                  f"{stress:.1e} (stresses)")
+
+    def test_brownian_stress_changes_the_stress_alone(self):
+        # brownian_stress no solves the drift's sources with the noise's, yes apart (to get the Brownian
+        # stress): the same motion to the PCG's tolerance (1e-10), the stresslets' bulk sum differs by the
+        # Brownian stress, and the total's diagonal by it and the osmotic -n kT
+        yes = run_lmp(FEW_LUBRICATED.replace("{thermal}", "temp 0.5 seed 77"))
+        no = run_lmp(FEW_LUBRICATED.replace("{thermal}", "temp 0.5 seed 77 brownian_stress no"))
+        a, b = read_dump(yes.path("out.dump")), read_dump(no.path("out.dump"))
+        worst = max(abs(p[key] - q[key]) for p, q in zip(a, b) for key in ("x", "y", "z", "vx"))
+        self.assertLess(worst, 1e-7)
+        rows_yes, rows_no = yes.thermo()[1:], no.thermo()[1:]    # step 0: the set-up solve, no noise
+        brownian = max(abs(p["f_hydro[6]"] - q["f_hydro[6]"]) for p, q in zip(rows_yes, rows_no))
+        self.assertGreater(brownian, 1e-4)
+        print(f"[ brownian ] brownian_stress yes against no: positions and velocities within {worst:.1e}, "
+              f"the stresslets' xy differs by up to {brownian:.3g}")
 
     def test_temp_zero_is_the_deterministic_run_bit_for_bit(self):
         plain = self.final("stresslet no", 1)
@@ -172,6 +211,7 @@ class Decomposition(unittest.TestCase):
         for p, q in zip(plain, zero):
             for key in ("x", "y", "z", "vx", "vy", "vz", "omegax"):
                 self.assertEqual(p[key], q[key])
+
 
 
 class Refused(unittest.TestCase):
@@ -185,6 +225,7 @@ class Refused(unittest.TestCase):
         self.refused("temp 0.5", "needs the thermal noise's seed")
         self.refused("temp -1 seed 3", "the temperature must be >= 0")
         self.refused("temp 0.5 seed 3 seed -2", "the seed must be a positive integer")
+        self.refused("temp 0.5 seed 3 brownian_stress maybe", "brownian_stress")
 
 
 

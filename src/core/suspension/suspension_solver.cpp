@@ -275,15 +275,27 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
      resistance A = N^-1 = (M~^-1)_gg + L (M~ the grand FCM mobility, L the pairs' velocity-force
      blocks) as -N (D_W A) N W (add_drift_sources).
    The pairs held at the gap floor take no flow shift in these solves (it is the imposed flow's).
+   - Brownian stress (Brady 1993): S^B = kT div T, T F = S(q; F) the stresslets (eq. 68, S = S_tot +
+     L_eg gamma, on the fluid) of the forces F alone, so S^B is the mean of kT D_W S(q; W). The sign:
+     at equilibrium, integrating by parts against exp(-U / kT), <T F^P> = -kT <div T> for the
+     interparticle forces F^P = -grad U, and S^B cancels it, so that hydrodynamics leave the equilibrium
+     stress as it is (Brady's -kT div (R_SU R_FU^-1) in his signs, where R_SU R_FU^-1 F^P enters with a
+     minus). The drift's solve yields it: its sources are z = kT (D_W M~) y and f = -kT (D_W L) u, so its
+     velocity is kT D_W u and its stresslets S_tot + L_eg gamma are kT [P_S M~^-1 ((D_W u, 0) - (D_W
+     M~) y) + L_eg D_W u] = kT [D_W S(q; W) - (D_W L_eg) u], the last term from the pairs' blocks at
+     q +- delta W / 2 as (D_W L) u is.
 ------------------------------------------------------------------------- */
 
 SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const Suspension &spheres,
                                                   double kt, double dt, const ThermalKey &key,
-                                                  double *velocity, double *angular_velocity)
+                                                  double *velocity, double *angular_velocity,
+                                                  double *brownian_stresslet)
 {
   const int n = spheres.n;
   const double two_kt_over_dt = 2.0 * kt / dt;
   noise_report_ = LubricationNoiseReport();
+  const bool stress = brownian_stresslet != nullptr && plan_.stresslets;
+  if (brownian_stresslet) std::fill(brownian_stresslet, brownian_stresslet + 5 * size_t(n), 0.0);
   if (!plan_.stresslets && !plan_.lubrication) {    // M is divergence free: no drift
     mobility_.apply_thermal(two_kt_over_dt, key, {velocity, angular_velocity, nullptr});
     return SolveReport();
@@ -304,15 +316,39 @@ SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const 
       MPI_Allreduce(MPI_IN_PLACE, &noise_report_.largest_clipped, 1, MPI_DOUBLE, MPI_MAX, comm_);
     }
   }
-  SolveReport drift = add_drift_sources(box, spheres, kt, key, sources);
+  auto converged = [](const SolveReport &rep) {
+    if (!rep.converged)
+      throw std::runtime_error("the PCG of the Brownian velocities did not converge in " +
+                               std::to_string(rep.iterations) + " iterations");
+  };
   std::vector<double> s_tot(5 * size_t(n));
-  const SolveReport rep =
+  if (!stress) {    // the noise's and the drift's sources in one solve
+    SolveReport cost = add_drift_sources(box, spheres, kt, key, sources);
+    const SolveReport rep =
+        solve_with_sources(spheres, sources, velocity, angular_velocity, s_tot.data());
+    converged(rep);
+    cost.iterations += rep.iterations, cost.applies += rep.applies;
+    return cost;
+  }
+
+  // apart: the drift's solve gives kT D_W N W and, as its stresslets, kT [D_W S(q; W) - (D_W L_eg)
+  // u] (add_drift_sources); the noise's stresslets have mean zero and are no part of the stress
+  ThermalSources drift(n);
+  std::vector<double> pair_term(5 * size_t(n), 0.0), s_drift(5 * size_t(n));
+  SolveReport cost = add_drift_sources(box, spheres, kt, key, drift, pair_term.data());
+  const size_t n3 = 3 * size_t(n);
+  std::vector<double> v_drift(n3), w_drift(n3);
+  const SolveReport rep_drift = solve_with_sources(spheres, drift, v_drift.data(), w_drift.data(),
+                                                   s_tot.data(), s_drift.data());
+  converged(rep_drift);
+  const SolveReport rep_noise =
       solve_with_sources(spheres, sources, velocity, angular_velocity, s_tot.data());
-  if (!rep.converged)
-    throw std::runtime_error("the PCG of the Brownian velocities did not converge in " +
-                             std::to_string(rep.iterations) + " iterations");
-  drift.iterations += rep.iterations, drift.applies += rep.applies;
-  return drift;
+  converged(rep_noise);
+  for (size_t q = 0; q < n3; q++) velocity[q] += v_drift[q], angular_velocity[q] += w_drift[q];
+  for (size_t q = 0; q < 5 * size_t(n); q++) brownian_stresslet[q] = s_drift[q] + pair_term[q];
+  cost.iterations += rep_drift.iterations + rep_noise.iterations;
+  cost.applies += rep_drift.applies + rep_noise.applies;
+  return cost;
 }
 
 /* ----------------------------------------------------------------------
@@ -324,7 +360,8 @@ SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const 
 
 SolveReport SuspensionSolver::solve_with_sources(const Suspension &spheres,
                                                  const ThermalSources &src, double *velocity,
-                                                 double *angular_velocity, double *fcm_dipole)
+                                                 double *angular_velocity, double *fcm_dipole,
+                                                 double *stresslet)
 {
   const int n = spheres.n;
   MobilityProblem pb;
@@ -349,6 +386,9 @@ SolveReport SuspensionSolver::solve_with_sources(const Suspension &spheres,
                          options_.pcg);
   }
   std::copy(s_tot.begin(), s_tot.end(), fcm_dipole);
+  if (stresslet)
+    std::copy(plan_.lubrication ? s.begin() : s_tot.begin(),
+              plan_.lubrication ? s.end() : s_tot.end(), stresslet);
   return rep;
 }
 
@@ -368,7 +408,7 @@ SolveReport SuspensionSolver::solve_with_sources(const Suspension &spheres,
 
 SolveReport SuspensionSolver::add_drift_sources(const PeriodicBox &box, const Suspension &spheres,
                                                 double kt, const ThermalKey &key,
-                                                ThermalSources &src)
+                                                ThermalSources &src, double *pair_stresslet)
 {
   const int n = spheres.n;
   const size_t n3 = 3 * size_t(n);
@@ -390,11 +430,15 @@ SolveReport SuspensionSolver::add_drift_sources(const PeriodicBox &box, const Su
   std::vector<double> shifted(n3);
   NearPairs displaced = pairs_;
   LubricationPairs blocks;
-  std::vector<double> product(6 * size_t(n));
+  // with pair_stresslet, the products take the strain-rate rows too: (L_gg u, L_eg u) over 11n
+  const int entries = pair_stresslet ? 11 : 6;
+  if (pair_stresslet) gamma.resize(11 * size_t(n), 0.0);
+  std::vector<double> product(entries * size_t(n)), dls(5 * size_t(n), 0.0);
   if (plan_.lubrication) {
     const PairsOfSpheres by_sphere = pairs_of_spheres(n, share_.first, share_.second);
-    pair_product(mobility_, share_.first, share_.second, by_sphere, share_.correction, 6,
-                 gamma.data(), lu.data());
+    pair_product(mobility_, share_.first, share_.second, by_sphere, share_.correction, entries,
+                 gamma.data(), product.data());
+    std::copy(product.begin(), product.begin() + 6 * size_t(n), lu.begin());
     const ImposedFlow rest;
     for (const double side : {0.5, -0.5}) {
       for (size_t q = 0; q < n3; q++) shifted[q] = spheres.x[q] + side * delta * w[q];
@@ -404,12 +448,17 @@ SolveReport SuspensionSolver::add_drift_sources(const PeriodicBox &box, const Su
               side * delta * (w[3 * pairs_.second[p] + c] - w[3 * pairs_.first[p] + c]);
       build_blocks({n, shifted.data(), spheres.radius, nullptr, nullptr}, rest, displaced, blocks);
       const PairsOfSpheres shifted_pairs = pairs_of_spheres(n, blocks.first, blocks.second);
-      pair_product(mobility_, blocks.first, blocks.second, shifted_pairs, blocks.correction, 6,
-                   gamma.data(), product.data());
-      for (size_t q = 0; q < product.size(); q++)
-        dlu[q] += (side > 0.0 ? 1.0 : -1.0) * product[q] / delta;
+      pair_product(mobility_, blocks.first, blocks.second, shifted_pairs, blocks.correction,
+                   entries, gamma.data(), product.data());
+      const double sign = side > 0.0 ? 1.0 : -1.0;
+      for (size_t q = 0; q < 6 * size_t(n); q++) dlu[q] += sign * product[q] / delta;
+      if (pair_stresslet)
+        for (size_t q = 0; q < 5 * size_t(n); q++)
+          dls[q] += sign * product[6 * size_t(n) + q] / delta;
     }
   }
+  if (pair_stresslet)
+    for (size_t q = 0; q < 5 * size_t(n); q++) pair_stresslet[q] = kt * dls[q];
   std::vector<double> f(n3), t(n3), v(n3), rot(n3), e(5 * size_t(n));
   for (int i = 0; i < n; i++)
     for (int c = 0; c < 3; c++)

@@ -124,9 +124,14 @@ class SuspensionSolver {
   // all (N W, then N of the noise's and the drift's sources together). Throws std::runtime_error where
   // a PCG does not converge. lubrication_noise() reports the pairs whose R^L was not positive definite.
   // Returns the iterations and applies of its solves together (none without stresslets or lubrication).
+  // With brownian_stresslet (5n, traceless basis; only with stresslets), also the Brownian stresslets
+  // S^B of the same draw W (Brady 1993): the random finite difference kT D_W S(q; W), S(q; F) the
+  // stresslets of the forces F alone, whose mean kT div_q S(q; .) cancels the mean stresslet of the
+  // interparticle forces at equilibrium; at the cost of solving the drift's sources apart from the
+  // noise's (one solve more).
   SolveReport brownian_velocities(const PeriodicBox &box, const Suspension &spheres, double kt,
                                   double dt, const ThermalKey &key, double *velocity,
-                                  double *angular_velocity);
+                                  double *angular_velocity, double *brownian_stresslet = nullptr);
   const LubricationNoiseReport &lubrication_noise() const { return noise_report_; }
 
   const SolvePlan &plan() const { return plan_; }
@@ -166,10 +171,13 @@ class SuspensionSolver {
     }
   };
   SolveReport solve_with_sources(const Suspension &spheres, const ThermalSources &sources,
-                                 double *velocity, double *angular_velocity, double *fcm_dipole);
-  // returns the report of its solve N W (and its two applies)
+                                 double *velocity, double *angular_velocity, double *fcm_dipole,
+                                 double *stresslet = nullptr);
+  // returns the report of its solve N W (and its two applies); with pair_stresslet (5n), also the
+  // pairs' part of the derivative of the stresslets, kT (D_W L_eg) u
   SolveReport add_drift_sources(const PeriodicBox &box, const Suspension &spheres, double kt,
-                                const ThermalKey &key, ThermalSources &sources);
+                                const ThermalKey &key, ThermalSources &sources,
+                                double *pair_stresslet = nullptr);
 };
 
 }    // namespace fcm
