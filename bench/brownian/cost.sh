@@ -4,6 +4,7 @@
 #   far field   bench/brownian/in.cost, N = 2000 requested at 96^3, stresslet no (one apply a step)
 #   stresslets  the same with stresslet yes
 #   lubricated  bench/brownian/in.cost_lubricated, the developed phi = 0.4 state sheared, FCM-LUB tol 1e-4
+# the last two with and without the Brownian stress (brownian_stress no: one PCG a step fewer)
 # Writes doc/bench/brownian_cost.txt. Run it on a quiet machine.   bench/brownian/cost.sh [steps]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -20,17 +21,17 @@ run_case() {    # label, input, steps, thermal, extra lmp arguments
   loop=$(awk '/^Loop time/ {print $4}' log.cost)
   [ -z "$thermal" ] && base=$loop
   awk -v t="$threads" -v c="$label" -v th="${thermal:-deterministic}" -v l="$loop" -v n="$n" -v b="$base" \
-    'BEGIN { printf "1x%-6s %-11s %-18s %5d %8.3f %8.4f %7.2f\n", t, c, th, n, l, l / n, l / b }'
+    'BEGIN { printf "1x%-6s %-11s %-37s %5d %8.3f %8.4f %7.2f\n", t, c, th, n, l, l / n, l / b }'
 }
 {
   echo "# bench/brownian/cost.sh: loop seconds of each case, deterministic then Brownian, one program run each"
-  echo "# layout  case        thermal            steps   loop_s   s/step   ratio"
+  echo "# layout  case        thermal                               steps   loop_s   s/step   ratio"
   for threads in 1 2; do
     for thermal in "" "temp 1.0 seed 9"; do run_case "far-field" "$here/in.cost" "$steps" "$thermal"; done
-    for thermal in "" "temp 1.0 seed 9"; do
+    for thermal in "" "temp 1.0 seed 9 brownian_stress no" "temp 1.0 seed 9"; do
       run_case "stresslets" "$here/in.cost" $((steps / 4)) "$thermal" -var stresslet yes
     done
-    for thermal in "" "temp 0.01 seed 9"; do
+    for thermal in "" "temp 0.01 seed 9 brownian_stress no" "temp 0.01 seed 9"; do
       run_case "lubricated" "$here/in.cost_lubricated" $((steps / 8)) "$thermal" \
         -var data "$root/bench/sheared/developed_phi0.4.data"
     done
