@@ -109,11 +109,12 @@ struct Solver {
 
 }    // namespace
 
-TEST(BrownianLubrication, CovarianceIsTwoKtTheLubricatedMobilityOverDt)
+namespace {
+
+// Three spheres, gaps 0.05 a and 0.3 a, in the box of c. kT is small and dt smaller (2 kT / dt = 1), so
+// that the drift (of order kT / a x N) is 1e-6 of a draw's spread and the samples are the noise's.
+void check_lubricated_covariance(const Chain &c, const char *label)
 {
-  // Three spheres, gaps 0.05 a and 0.3 a. kT is small and dt smaller (2 kT / dt = 1), so that the
-  // drift (of order kT / a x N) is 1e-6 of a draw's spread and the samples are the noise's.
-  const Chain c = chain(0.05, 0.3);
   const int n = c.n(), dim = 6 * n;
   Solver lub(MPI_COMM_SELF, 1e-10, true);
   const Eigen::MatrixXd m = lub.mobility(c, c.x, dim);
@@ -164,10 +165,26 @@ TEST(BrownianLubrication, CovarianceIsTwoKtTheLubricatedMobilityOverDt)
   EXPECT_LT(std::abs(var_d - 1.0), 4.5 * se);
   EXPECT_GT(std::abs(1.0 / lambda - 1.0), 10.0 * se);    // the far field's noise alone would miss
   std::printf(
-      "[ thermal ] lubricated: %d samples, worst entry %.2f standard errors; along the "
+      "[ thermal ] lubricated, %s: %d samples, worst entry %.2f standard errors; along the "
       "squeeze mode (N / N_ff = %.3f) the variance is %.3f of 2 kT N / dt (+- %.3f; the far "
       "field's noise alone would give %.3f)\n",
-      samples, worst, lambda, var_d, se, 1.0 / lambda);
+      label, samples, worst, lambda, var_d, se, 1.0 / lambda);
+}
+
+}    // namespace
+
+TEST(BrownianLubrication, CovarianceIsTwoKtTheLubricatedMobilityOverDt)
+{
+  check_lubricated_covariance(chain(0.05, 0.3), "cube");
+}
+
+TEST(BrownianLubrication, CovarianceInAShearedBoxToo)
+{
+  // the box of a sheared run, tilted by xy = 2 (of 8): the pairs' separations and the grid are the
+  // tilted box's
+  Chain c = chain(0.05, 0.3);
+  c.box.xy = 2.0;
+  check_lubricated_covariance(c, "box tilted by xy = 2");
 }
 
 TEST(BrownianLubrication, RandomFiniteDifferenceIsTheDerivativeOfTheLubricatedMobility)
