@@ -154,7 +154,8 @@ const SolvePlan &SuspensionSolver::prepare(const PeriodicBox &box, const Suspens
 ------------------------------------------------------------------------- */
 
 void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow,
-                                    const NearPairs &pairs, LubricationPairs &share) const
+                                    const NearPairs &pairs, LubricationPairs &share,
+                                    bool for_solve) const
 {
   int nranks, me;
   MPI_Comm_size(comm_, &nranks);
@@ -166,7 +167,7 @@ void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow
   // headroom, so that a pair count that creeps up does not reallocate (and fault in) the blocks each step
   if (share.correction.capacity() < count) share.correction.reserve(count + count / 4);
   share.correction.resize(count);
-  const bool pairwise = options_.preconditioner == LubricatedPreconditioner::Pairwise;
+  const bool pairwise = for_solve && options_.preconditioner == LubricatedPreconditioner::Pairwise;
   if (pairwise && share.fcm_excess.capacity() < count) share.fcm_excess.reserve(count + count / 4);
   share.fcm_excess.resize(pairwise ? count : 0);
   share.flow_shift.clear();
@@ -446,7 +447,8 @@ SolveReport SuspensionSolver::add_drift_sources(const PeriodicBox &box, const Su
         for (int c = 0; c < 3; c++)
           displaced.separation[3 * p + c] = pairs_.separation[3 * p + c] +
               side * delta * (w[3 * pairs_.second[p] + c] - w[3 * pairs_.first[p] + c]);
-      build_blocks({n, shifted.data(), spheres.radius, nullptr, nullptr}, rest, displaced, blocks);
+      build_blocks({n, shifted.data(), spheres.radius, nullptr, nullptr}, rest, displaced, blocks,
+                   false);
       const PairsOfSpheres shifted_pairs = pairs_of_spheres(n, blocks.first, blocks.second);
       pair_product(mobility_, blocks.first, blocks.second, shifted_pairs, blocks.correction,
                    entries, gamma.data(), product.data());

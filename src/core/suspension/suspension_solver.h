@@ -158,9 +158,10 @@ class SuspensionSolver {
   NearPairs pairs_;    // the last solve's, for the Brownian drift
   LubricationNoiseReport noise_report_;
 
-  // R^L and the flow shifts of this rank's share of pairs into share
+  // R^L and the flow shifts of this rank's share of pairs into share, and the far field's pair parts
+  // for the pairwise preconditioner unless for_solve is false (blocks no PCG will use)
   void build_blocks(const Suspension &spheres, const ImposedFlow &flow, const NearPairs &pairs,
-                    LubricationPairs &share) const;
+                    LubricationPairs &share, bool for_solve = true) const;
   // the right-hand side terms of a Brownian solve (3n, 3n, 5n; 3n, 3n)
   struct ThermalSources {
     std::vector<double> velocity, angular_velocity, strain, force, torque;
