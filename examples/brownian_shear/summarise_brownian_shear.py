@@ -2,7 +2,8 @@
 """Block averages of a Brownian shear run's thermo rows (in.brownian_shear): the relative viscosity
 eta_r = 1 + sigma_xy / (mu gammadot) of the total particle stress, its stresslet part (with the Brownian
 stress), and N1, N2 / (mu gammadot) where the log has them. The logs of a run's parts are read in
-order; a step that two parts both print is taken once. Standard library only.
+order; a step that two parts both print is taken once. Run under /usr/bin/python3 (the thermo parser is
+tools/fcm_analysis.py's, which needs numpy).
 
 usage: summarise_brownian_shear.py LOG [LOG ...] --equil STEP [--blocks B]
   the rows from step STEP on, in B consecutive blocks (default 8): mean and standard error of the
@@ -10,23 +11,12 @@ usage: summarise_brownian_shear.py LOG [LOG ...] --equil STEP [--blocks B]
   a strain unit)"""
 import argparse
 import math
+import os
+import sys
 
-
-def thermo_rows(path):
-    rows, header = [], None
-    with open(path) as fh:
-        for line in fh:
-            words = line.split()
-            if words and words[0] == "Step":
-                header = words
-            elif header and words[:2] == ["Loop", "time"]:
-                header = None
-            elif header and len(words) == len(header):
-                try:
-                    rows.append(dict(zip(header, map(float, words))))
-                except ValueError:
-                    header = None
-    return rows
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+from fcm_analysis import thermo_rows  # noqa: E402  (one thermo parser for the project's scripts)
 
 
 def block_mean(values, blocks):
@@ -46,7 +36,9 @@ def main():
     args = ap.parse_args()
     seen, rows = set(), []
     for path in args.logs:
-        for r in thermo_rows(path):
+        with open(path) as fh:
+            text = fh.read()
+        for r in thermo_rows(text):
             if r["Step"] >= args.equil and r["Step"] not in seen:
                 seen.add(r["Step"])
                 rows.append(r)
