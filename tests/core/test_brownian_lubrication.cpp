@@ -51,6 +51,25 @@ Chain chain(double eps01, double eps12, int spheres = 3)
   return c;
 }
 
+// A deterministic solve of solver from rest at positions x with the forces and torques ft (6n: forces,
+// then torques), with the near pairs of x (lubricated) or none.
+const fcm::SuspensionSolution &deterministic_solve(fcm::SuspensionSolver &solver, const Chain &c,
+                                                   const std::vector<double> &x,
+                                                   const std::vector<double> &ft, bool lubricated)
+{
+  const int n = c.n();
+  Suspension s;
+  s.x = x, s.radius = c.radius;
+  const fcm::NearPairs pairs = lubricated ? pairs_within(s, c.box, 2.0 * 2.8) : fcm::NearPairs();
+  const fcm::Suspension spheres{n, x.data(), c.radius.data(), ft.data(), ft.data() + 3 * n};
+  solver.prepare(c.box, spheres, fcm::ImposedFlow(), pairs);
+  std::vector<double> last(11 * n, 0.0), before(11 * n, NAN);
+  const fcm::SuspensionSolution &sol =
+      solver.solve(spheres, fcm::ImposedFlow(), pairs, last.data(), before.data());
+  EXPECT_TRUE(sol.report.converged);
+  return sol;
+}
+
 struct Solver {
   fcm::SuspensionSolver solver;
   Solver(MPI_Comm comm, double tol, bool stresslets) :
@@ -70,16 +89,7 @@ struct Solver {
   std::vector<double> solve(const Chain &c, const std::vector<double> &x,
                             const std::vector<double> &ft)
   {
-    const int n = c.n();
-    Suspension s;
-    s.x = x, s.radius = c.radius;
-    const fcm::NearPairs pairs = pairs_within(s, c.box, 2.0 * 2.8);
-    const fcm::Suspension spheres{n, x.data(), c.radius.data(), ft.data(), ft.data() + 3 * n};
-    solver.prepare(c.box, spheres, fcm::ImposedFlow(), pairs);
-    std::vector<double> last(11 * n, 0.0), before(11 * n, NAN);
-    const fcm::SuspensionSolution &sol =
-        solver.solve(spheres, fcm::ImposedFlow(), pairs, last.data(), before.data());
-    EXPECT_TRUE(sol.report.converged);
+    const fcm::SuspensionSolution &sol = deterministic_solve(solver, c, x, ft, true);
     std::vector<double> out(sol.velocity);
     out.insert(out.end(), sol.angular_velocity.begin(), sol.angular_velocity.end());
     return out;
@@ -338,19 +348,9 @@ std::vector<double> stresslets_of(fcm::SuspensionSolver &solver, const Chain &c,
                                   const std::vector<double> &x, const std::vector<double> &f,
                                   bool lubricated)
 {
-  const int n = c.n();
   std::vector<double> ft(f);
-  ft.resize(6 * n, 0.0);
-  Suspension s;
-  s.x = x, s.radius = c.radius;
-  const fcm::NearPairs pairs = lubricated ? pairs_within(s, c.box, 2.0 * 2.8) : fcm::NearPairs();
-  const fcm::Suspension spheres{n, x.data(), c.radius.data(), ft.data(), ft.data() + 3 * n};
-  solver.prepare(c.box, spheres, fcm::ImposedFlow(), pairs);
-  std::vector<double> last(11 * n, 0.0), before(11 * n, NAN);
-  const fcm::SuspensionSolution &sol =
-      solver.solve(spheres, fcm::ImposedFlow(), pairs, last.data(), before.data());
-  EXPECT_TRUE(sol.report.converged);
-  return sol.stresslet;
+  ft.resize(6 * c.n(), 0.0);
+  return deterministic_solve(solver, c, x, ft, lubricated).stresslet;
 }
 
 // Brownian stresslets S^B of 3 draws against kT [S(q + delta W / 2; W) - S(q - delta W / 2; W)] /
