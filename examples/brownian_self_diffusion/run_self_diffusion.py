@@ -18,8 +18,8 @@ References printed beside the results (not fitted here):
   a fit to hydrodynamic simulations of hard spheres (Banchio & Naegele 2008), phi <= 0.5:
                          1 - 1.8315 phi (1 + 0.1195 phi - 0.70 phi^2)
 
-usage: run_self_diffusion.py [--phi P ...] [--n N] [--nconf K] [--steps S] [--sweeps M] [--lmp PATH] [--out DIR]
-                             [--plot]
+usage: run_self_diffusion.py [--phi P ...] [--n N] [--nconf K] [--steps S] [--sweeps M] [--resolution R]
+                             [--lmp PATH] [--out DIR] [--plot]
   results go to DIR/results.txt (the FCM_RESULT lines) and DIR/summary.txt (the table); --plot writes
   DIR/self_diffusion.png."""
 import argparse
@@ -49,9 +49,9 @@ def box_side(n, phi):
     return (4.0 * math.pi * n / (3.0 * phi)) ** (1.0 / 3.0)
 
 
-def grid_points(side):
-    """The smallest even grid of small prime factors with a / dx >= 2.5 (a = 1)."""
-    g = max(24, math.ceil(2.5 * side))
+def grid_points(side, resolution=2.5):
+    """The smallest even grid of small prime factors with a / dx >= resolution (a = 1)."""
+    g = max(24, math.ceil(resolution * side))
     while True:
         if g % 2 == 0:
             m = g
@@ -156,6 +156,7 @@ def main():
     ap.add_argument("--nconf", type=int, default=16)
     ap.add_argument("--steps", type=int, default=8)
     ap.add_argument("--sweeps", type=int, help="Monte Carlo sweeps of every configuration (default 300 / 500)")
+    ap.add_argument("--resolution", type=float, default=2.5, help="the grid's a / dx at least (default 2.5)")
     ap.add_argument("--lmp", default=os.path.join(SOURCE, "build", "lmp"))
     ap.add_argument("--out", default=".")
     ap.add_argument("--plot", action="store_true")
@@ -165,7 +166,7 @@ def main():
     rows = []
     with open(results, "w") as fh:
         for phi in args.phi:
-            grid = grid_points(box_side(args.n, phi))
+            grid = grid_points(box_side(args.n, phi), args.resolution)
             for k in range(1, args.nconf + 1):
                 path = os.path.abspath(os.path.join(args.out, "configs", f"hs_{phi:g}_{k}.data"))
                 msg = generate(phi, args.n, k, path, args.sweeps)
