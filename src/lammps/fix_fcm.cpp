@@ -821,13 +821,12 @@ void FixFCM::brownian_step()
   const double kt = force->boltz * temperature, dt = update->dt;
   const int n = static_cast<int>(gradius.size());
   std::vector<double> vb(3 * size_t(n)), wb(3 * size_t(n));
-  const bool stress = brownian_stress_flag && solver->plan().stresslets;
-  std::vector<double> sb(stress ? 5 * size_t(n) : 0);
+  fcm::BrownianStress stress;
   const fcm::Suspension spheres{n, gx.data(), gradius.data(), gforce.data(), gtorque.data()};
   try {
     const fcm::SolveReport cost = solver->brownian_velocities(
         periodic_box(), spheres, kt, dt, {uint32_t(seed), uint64_t(update->ntimestep)}, vb.data(),
-        wb.data(), stress ? sb.data() : nullptr);
+        wb.data(), brownian_stress_flag ? &stress : nullptr);
     timing.brownian_iterations += cost.iterations;
     timing.brownian_applies += cost.applies;
   } catch (std::exception &e) {
@@ -854,7 +853,7 @@ void FixFCM::brownian_step()
   }
   vector[VECTOR_BROWNIAN] = fcm::brownian_diffusion_ratio(n, vb.data(), gradius.data(), kt,
                                                           options->mobility.viscosity, dt);
-  if (stress) add_brownian_stress(sb.data(), kt);
+  if (stress.computed) add_brownian_stress(stress);
   timing.seconds += platform::walltime() - start;    // its applies are in the solves' phase times
 }
 
@@ -866,27 +865,19 @@ void FixFCM::brownian_step()
    unit force, which at equilibrium cancels the mean stresslet of the interparticle forces.
 ------------------------------------------------------------------------- */
 
-void FixFCM::add_brownian_stress(const double *sb, double kt)
+void FixFCM::add_brownian_stress(const fcm::BrownianStress &stress)
 {
-  const int n = static_cast<int>(gradius.size());
   for (int i = 0; i < atom->nlocal; i++) {
     const int s = local_index[i];
     if (s < 0) continue;
     double v[6];
-    fcm::basis_to_voigt(sb + 5 * s, v);
+    fcm::basis_to_voigt(stress.stresslet.data() + 5 * s, v);
     for (int q = 0; q < 6; q++) state[i][COL_STRESS + q] += v[q];
   }
-  double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  for (int s = 0; s < n; s++) {
-    double v[6];
-    fcm::basis_to_voigt(sb + 5 * s, v);
-    for (int q = 0; q < 6; q++) sum[q] += v[q];
-  }
-  const double volume = domain->xprd * domain->yprd * domain->zprd;
   for (int q = 0; q < 6; q++) {
-    const double bulk = force->nktv2p * sum[q] / volume;
+    const double bulk = force->nktv2p * stress.bulk[q];
     vector[VECTOR_STRESSLET + q] += bulk;
-    vector[VECTOR_TOTAL + q] += bulk - (q < 3 ? force->nktv2p * n * kt / volume : 0.0);
+    vector[VECTOR_TOTAL + q] += bulk - (q < 3 ? force->nktv2p * stress.osmotic_pressure : 0.0);
   }
 }
 

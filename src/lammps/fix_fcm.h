@@ -20,6 +20,7 @@ class ImposedFlow;
 class FcmResistanceLibrary;
 struct NearPairs;
 struct PeriodicBox;
+struct BrownianStress;
 }    // namespace fcm
 
 namespace LAMMPS_NS {
@@ -144,7 +145,7 @@ class FixFCM : public Fix {
   void log_timing() const;
   void push_history(bool overwrite_newest);
   void brownian_step();
-  void add_brownian_stress(const double *sb, double kt);
+  void add_brownian_stress(const fcm::BrownianStress &stress);
   fcm::PeriodicBox periodic_box() const;
   void advance_box();
 };

@@ -363,12 +363,15 @@ double brownian_stress_difference(fcm::SuspensionSolver &solver, const Chain &c,
   const double kt = 0.7, delta = 1e-4;
   double worst = 0.0;
   scale = 0.0;
-  std::vector<double> dir(3 * n), vw(6 * n), sb(5 * n), zero(6 * n, 0.0);
+  std::vector<double> dir(3 * n), vw(6 * n), zero(6 * n, 0.0);
   for (uint64_t k = 0; k < 3; k++) {
     stresslets_of(solver, c, c.x, zero, lubricated);
     const fcm::Suspension spheres{n, c.x.data(), c.radius.data(), zero.data(), zero.data() + 3 * n};
+    fcm::BrownianStress stress;
     solver.brownian_velocities(c.box, spheres, kt, 1.0, {21u, k}, vw.data(), vw.data() + 3 * n,
-                               sb.data());
+                               &stress);
+    EXPECT_TRUE(stress.computed);
+    const std::vector<double> &sb = stress.stresslet;
     fcm::thermal_drift_direction(n, {21u, k}, dir.data());
     std::vector<double> plus(c.x), minus(c.x);
     for (int q = 0; q < 3 * n; q++)

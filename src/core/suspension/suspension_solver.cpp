@@ -29,6 +29,18 @@ namespace {
   }
 }    // namespace
 
+std::array<double, 6> bulk_stress(int n, const double *stresslets, double volume)
+{
+  std::array<double, 6> sum{};
+  for (int i = 0; i < n; i++) {
+    double v[6];
+    basis_to_voigt(stresslets + 5 * i, v);
+    for (int q = 0; q < 6; q++) sum[q] += v[q];
+  }
+  for (double &q : sum) q /= volume;
+  return sum;
+}
+
 InvalidSphere::InvalidSphere(int which, const std::string &what_is_wrong) :
     std::invalid_argument("sphere " + std::to_string(which) + " " + what_is_wrong), sphere(which),
     problem(what_is_wrong)
@@ -254,15 +266,7 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
     }
   }
 
-  // eq. 78: the particles' share of the bulk stress, (1/V) sum_n S_n
-  std::array<double, 6> sum{};
-  for (int i = 0; i < n; i++) {
-    double v[6];
-    basis_to_voigt(out.stresslet.data() + 5 * i, v);
-    for (int q = 0; q < 6; q++) sum[q] += v[q];
-  }
-  const double volume = mobility_.box().volume();
-  for (int q = 0; q < 6; q++) out.bulk_stress[q] = sum[q] / volume;
+  out.bulk_stress = bulk_stress(n, out.stresslet.data(), mobility_.box().volume());
   times.solve += MPI_Wtime() - start_time;
   return out;
 }
@@ -290,13 +294,12 @@ const SuspensionSolution &SuspensionSolver::solve(const Suspension &s, const Imp
 SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const Suspension &spheres,
                                                   double kt, double dt, const ThermalKey &key,
                                                   double *velocity, double *angular_velocity,
-                                                  double *brownian_stresslet)
+                                                  BrownianStress *stress)
 {
   const int n = spheres.n;
   const double two_kt_over_dt = 2.0 * kt / dt;
   noise_report_ = LubricationNoiseReport();
-  const bool stress = brownian_stresslet != nullptr && plan_.stresslets;
-  if (brownian_stresslet) std::fill(brownian_stresslet, brownian_stresslet + 5 * size_t(n), 0.0);
+  if (stress) *stress = BrownianStress();
   if (!plan_.stresslets && !plan_.lubrication) {    // M is divergence free: no drift
     mobility_.apply_thermal(two_kt_over_dt, key, {velocity, angular_velocity, nullptr});
     return SolveReport();
@@ -323,7 +326,7 @@ SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const 
                                std::to_string(rep.iterations) + " iterations");
   };
   std::vector<double> s_tot(5 * size_t(n));
-  if (!stress) {    // the noise's and the drift's sources in one solve
+  if (!stress || !plan_.stresslets) {    // the noise's and the drift's sources in one solve
     SolveReport cost = add_drift_sources(box, spheres, kt, key, sources);
     const SolveReport rep =
         solve_with_sources(spheres, sources, velocity, angular_velocity, s_tot.data());
@@ -346,7 +349,12 @@ SolveReport SuspensionSolver::brownian_velocities(const PeriodicBox &box, const 
       solve_with_sources(spheres, sources, velocity, angular_velocity, s_tot.data());
   converged(rep_noise);
   for (size_t q = 0; q < n3; q++) velocity[q] += v_drift[q], angular_velocity[q] += w_drift[q];
-  for (size_t q = 0; q < 5 * size_t(n); q++) brownian_stresslet[q] = s_drift[q] + pair_term[q];
+  for (size_t q = 0; q < 5 * size_t(n); q++) s_drift[q] += pair_term[q];
+  const double volume = mobility_.box().volume();
+  stress->computed = true;
+  stress->bulk = bulk_stress(n, s_drift.data(), volume);
+  stress->osmotic_pressure = n * kt / volume;
+  stress->stresslet = std::move(s_drift);
   cost.iterations += rep_drift.iterations + rep_noise.iterations;
   cost.applies += rep_drift.applies + rep_noise.applies;
   return cost;

@@ -69,6 +69,20 @@ struct SuspensionSolution {
   SolveReport report;
 };
 
+// eq. 78: the particles' share of the bulk stress, (1/V) sum_n S_n, of n stresslets (traceless basis):
+// xx yy zz xy xz yz (force / area).
+std::array<double, 6> bulk_stress(int n, const double *stresslets, double volume);
+
+// The Brownian stress of a step (Brady 1993): per sphere the Brownian stresslet S^B (5 per sphere,
+// traceless basis), their bulk sum (eq. 78's form), and the osmotic pressure n kT of the spheres,
+// n = N / V, which the total particle stress takes as -n kT I.
+struct BrownianStress {
+  bool computed = false;    // false without stresslets (then all is zero)
+  std::vector<double> stresslet;
+  std::array<double, 6> bulk{};
+  double osmotic_pressure = 0.0;
+};
+
 // Wall-clock seconds spent, accumulated (reset() to start again).
 struct SuspensionTimes {
   double solve = 0.0;     // the whole of solve()
@@ -124,14 +138,14 @@ class SuspensionSolver {
   // all (N W, then N of the noise's and the drift's sources together). Throws std::runtime_error where
   // a PCG does not converge. lubrication_noise() reports the pairs whose R^L was not positive definite.
   // Returns the iterations and applies of its solves together (none without stresslets or lubrication).
-  // With brownian_stresslet (5n, traceless basis; only with stresslets), also the Brownian stresslets
-  // S^B of the same draw W (Brady 1993): the random finite difference kT D_W S(q; W), S(q; F) the
-  // stresslets of the forces F alone, whose mean kT div_q S(q; .) cancels the mean stresslet of the
-  // interparticle forces at equilibrium; at the cost of solving the drift's sources apart from the
-  // noise's (one solve more).
+  // With stress (only with stresslets; else stress->computed is false), also the Brownian stress of
+  // the same draw W (Brady 1993): the stresslets S^B by the random finite difference kT D_W S(q; W),
+  // S(q; F) the stresslets of the forces F alone, whose mean kT div_q S(q; .) cancels the mean
+  // stresslet of the interparticle forces at equilibrium; at the cost of solving the drift's sources
+  // apart from the noise's (one solve more).
   SolveReport brownian_velocities(const PeriodicBox &box, const Suspension &spheres, double kt,
                                   double dt, const ThermalKey &key, double *velocity,
-                                  double *angular_velocity, double *brownian_stresslet = nullptr);
+                                  double *angular_velocity, BrownianStress *stress = nullptr);
   const LubricationNoiseReport &lubrication_noise() const { return noise_report_; }
 
   const SolvePlan &plan() const { return plan_; }
