@@ -438,14 +438,21 @@ void FixFCM::gather(const fcm::ImposedFlow &flow)
     p[PACK_RADIUS] = atom->radius[i];
     std::copy(atom->f[i], atom->f[i] + 3, p + PACK_FORCE);
     std::copy(atom->torque[i], atom->torque[i] + 3, p + PACK_TORQUE);
-    // the last solve's unknowns: S_tot as stored, the velocities relative to the imposed flow
+    // the last solve's unknowns as stored, V - V_inf at that solve's positions. Not v - V_inf(x) at
+    // the moved ones: in shear that shifts a pair's relative velocity by gammadot dt (v_y,i - v_y,j),
+    // which the pair's resistance (of order 1/eps) turns into a residual of 2e-2 a step in the developed
+    // phi 0.4 state (17 iterations at tol 1e-4 against 8); and a Brownian step's v holds its noise.
+    // Before an atom's first solve (or from an older restart file): its v and omega.
     std::copy(state[i] + COL_BASIS, state[i] + COL_BASIS + 5, p + PACK_LAST);
-    double u[3];
-    flow.velocity(atom->x[i], u);
-    for (int c = 0; c < 3; c++) {
-      p[PACK_LAST + 5 + c] = atom->v[i][c] - u[c];
-      p[PACK_LAST + 8 + c] = atom->omega[i][c] - omega_inf[c];
-    }
+    if (std::isnan(state[i][COL_MOTION])) {
+      double u[3];
+      flow.velocity(atom->x[i], u);
+      for (int c = 0; c < 3; c++) {
+        p[PACK_LAST + 5 + c] = atom->v[i][c] - u[c];
+        p[PACK_LAST + 8 + c] = atom->omega[i][c] - omega_inf[c];
+      }
+    } else
+      std::copy(state[i] + COL_MOTION, state[i] + COL_MOTION + 6, p + PACK_LAST + 5);
     std::copy(state[i] + COL_PREVIOUS, state[i] + COL_PREVIOUS + NWARM, p + PACK_BEFORE);
     send.insert(send.end(), p, p + NPACK);
   }
@@ -607,8 +614,9 @@ void FixFCM::solve(Mode mode)
       omega[i][c] = solution->angular_velocity[3 * s + c];
     }
     fcm::basis_to_voigt(solution->stresslet.data() + 5 * s, state[i] + COL_STRESS);
-    std::copy(solution->unknowns.data() + size_t(NWARM) * s,
-              solution->unknowns.data() + size_t(NWARM) * s + 5, state[i] + COL_BASIS);
+    const double *unknowns = solution->unknowns.data() + size_t(NWARM) * s;
+    std::copy(unknowns, unknowns + 5, state[i] + COL_BASIS);
+    std::copy(unknowns + 5, unknowns + 11, state[i] + COL_MOTION);
   }
 
   // global vector: iterations, residual, bulk particle stress of eq. 78 (pressure units), applies,

@@ -68,9 +68,10 @@ class FixFCM : public Fix {
   };
   // per-atom state columns: the stresslet output (xx yy zz xy xz yz), the last solve's S_tot in the
   // traceless basis, the velocity history (newest first: v, or in a deforming box the disturbance
-  // velocity in fractional coordinates, H^-1 (v - u_inf)), and the unknowns of the solve before the
-  // last (S_tot, V - V_inf, Omega - Omega_inf; NaN when there was none): with S_tot, v and omega the
-  // two warm starts of fcm::SuspensionSolver::solve
+  // velocity in fractional coordinates, H^-1 (v - u_inf)), the unknowns of the solve before the last
+  // (S_tot, V - V_inf, Omega - Omega_inf; NaN when there was none), and the last solve's V - V_inf and
+  // Omega - Omega_inf (NaN before an atom's first solve): with S_tot the two warm starts of
+  // fcm::SuspensionSolver::solve. Restart files of 34 columns (before the last) are read with them NaN.
   enum {
     COL_STRESS = 0,
     COL_BASIS = 6,
@@ -78,7 +79,9 @@ class FixFCM : public Fix {
     NHISTORY = 4,
     COL_PREVIOUS = 23,
     NWARM = 11,
-    NSTATE = 34
+    COL_MOTION = 34,
+    NSTATE = 40,
+    NSTATE_WITHOUT_MOTION = 34
   };
 
   std::unique_ptr<fcm::SuspensionOptions> options;

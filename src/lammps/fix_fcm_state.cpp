@@ -100,13 +100,16 @@ void FixFCM::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const int stored = static_cast<int>(extra[nlocal][m]) - 1;
-  if (stored != NSTATE)
+  if (stored != NSTATE && stored != NSTATE_WITHOUT_MOTION)
     error->one(
         FLERR,
         "Fix fcm: the restart file holds {} per-atom values, this fix fcm {}: it was written "
         "by another version; restart from a data file (write_data) of that version",
         stored, int(NSTATE));
-  std::memcpy(state[nlocal], &extra[nlocal][m + 1], NSTATE * sizeof(double));
+  // a file from before COL_MOTION lacks it: NaN, so the first solve after it starts from v and omega as
+  // that version did
+  set_arrays(nlocal);
+  std::memcpy(state[nlocal], &extra[nlocal][m + 1], stored * sizeof(double));
 }
 
 int FixFCM::size_restart(int /*nlocal*/)

@@ -163,9 +163,9 @@ class Adversarial(unittest.TestCase):
                 code, log, out = run(base + fix + "run 0\n", np)
                 self.assertEqual(code, 0, log[-1500:])
                 mem.append(float(re.search(pattern, log).group(1)))
-            # and the fix's 34 per-atom values for LAMMPS's atom capacity, which grows 16384 atoms at a
+            # and the fix's 40 per-atom values for LAMMPS's atom capacity, which grows 16384 atoms at a
             # time (atom_vec.cpp DELTA)
-            state = 34 * 16384 * 8 / 2**20
+            state = 40 * 16384 * 8 / 2**20
             added, expect = mem[1] - mem[0], (grid + blocks) / np + state
             # beyond these: the gathered copies of six atoms and the solver's vectors (kB)
             self.assertGreater(added, expect, f"{np} ranks")

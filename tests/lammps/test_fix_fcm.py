@@ -3,10 +3,14 @@
 order of the Euler/AB2/AB4 integrators on an exact orbit, rank-count invariance, restart, and bad input."""
 
 import math
+import os
 import re
+import tempfile
 import unittest
 
 from lmptest import error_message, read_dump, run_lmp
+
+DATA_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
 
 
 def hasimoto(c):
@@ -262,6 +266,48 @@ run 10
         moved = max(abs(a["z"] - b["z"]) for a, b in zip(ref, read_dump(straight.path("half.dump"))))
         print(f"restart: largest difference at step 20 {worst:.1e}; largest settling since step 0 {moved:.3f}")
         self.assertGreater(moved, 0.005)
+
+
+    def test_reads_restart_files_of_the_previous_format(self):
+        # data/old_format.5.restart holds the 34 per-atom columns of fix fcm before the last solve's own
+        # velocities joined them (data/README.md); read with today's 40, the stresslets it stored must
+        # be where they were, and the run must go on as that version's did to step 10 (the PCG starts
+        # differ; at tol 1e-10 the answers differ by round-off and the tolerance)
+        with open(os.path.join(DATA_DIR, "old_format.5.restart"), "rb") as fh:
+            restart = fh.read()
+        workdir = tempfile.mkdtemp(prefix="fcmtest-")
+        with open(os.path.join(workdir, "old.restart"), "wb") as fh:
+            fh.write(restart)
+        run = run_lmp("""read_restart old.restart
+pair_style fcm/lub 2.8 contact exp 0.2 100
+pair_coeff * *
+neighbor 0.3 bin
+fix shear all deform 1 xy erate 0.5 remap v flip yes
+fix hydro all fcm mu 1.0 grid 32 32 32 tol 1e-10 integrator ab4
+timestep 0.01
+compute sxy all reduce sum f_hydro[4]
+variable sxy equal c_sxy/vol
+thermo_style custom step f_hydro[1] f_hydro[6] v_sxy
+thermo_modify format float %.17g
+thermo 1
+dump d all custom 5 out.dump id x y z vx vy vz
+dump_modify d format float %.17g sort id
+run 5
+""", workdir=workdir)
+        rows = run.thermo()
+        self.assertEqual(rows[0]["Step"], 5)
+        self.assertAlmostEqual(rows[0]["v_sxy"], rows[0]["f_hydro[6]"], delta=1e-12 * abs(rows[0]["f_hydro[6]"]))
+        old = read_dump(os.path.join(DATA_DIR, "old_format.step10.dump"))
+        new = read_dump(run.path("out.dump"))
+        self.assertEqual(len(old), 8)
+        self.assertEqual(len(new), 8)
+        for a, b in zip(old, new):
+            for k in ("x", "y", "z"):
+                self.assertAlmostEqual(a[k], b[k], delta=1e-9, msg=k)
+            for k in ("vx", "vy", "vz"):
+                self.assertAlmostEqual(a[k], b[k], delta=1e-7, msg=k)
+        worst = max(abs(a[k] - b[k]) for a, b in zip(old, new) for k in ("x", "y", "z"))
+        print(f"old-format restart: positions at step 10 within {worst:.1e} of that version's")
 
 
 class CouplingWithLammpsModels(unittest.TestCase):
