@@ -5,20 +5,23 @@
 # doc/bench/developed.txt: PCG iterations and seconds a step over the last 10 steps (the first two warm
 # the PCG's start up: a data file holds no previous solves), and the FFT pair (forward + inverse) of an
 # apply in the same run, from fix fcm's timing line. Run it on a quiet machine.
-#   bench/sheared/developed.sh [steps]      (FCM_LAYOUTS="1x2" reruns some layouts; the report reads all logs)
+#   bench/sheared/developed.sh [steps]      (FCM_LAYOUTS="1x2" reruns some layouts, FCM_PRECONDITIONERS=pairwise
+#   one preconditioner; the report reads all logs; FCM_BENCH_LOGS and FCM_BENCH_REPORT put the logs and the
+#   report elsewhere, e.g. for another build given by FCM_LMP)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 steps=${1:-12}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=passive
 lmp=${FCM_LMP:-$root/build/lmp}
-logs="$root/doc/bench/developed"
+logs=${FCM_BENCH_LOGS:-$root/doc/bench/developed}
+report=${FCM_BENCH_REPORT:-$root/doc/bench/developed.txt}
 mkdir -p "$logs"
 cd "$(mktemp -d)"
 for case in "0.3 0.16 128" "0.4 0.2532 96"; do
   set -- $case
   for tol in 1e-3 1e-4; do
-    for pc in pairwise lubrication; do
+    for pc in ${FCM_PRECONDITIONERS:-pairwise lubrication}; do
       for layout in ${FCM_LAYOUTS:-1x1 1x2 2x1}; do
         ranks=${layout%x*} threads=${layout#*x}
         # --bind-to none: Open MPI binds a rank to one core, where its threads would share it
@@ -30,5 +33,5 @@ for case in "0.3 0.16 128" "0.4 0.2532 96"; do
     done
   done
 done
-/usr/bin/python3 "$here/developed_report.py" "$logs" > "$root/doc/bench/developed.txt"
-cat "$root/doc/bench/developed.txt"
+/usr/bin/python3 "$here/developed_report.py" "$logs" > "$report"
+cat "$report"
