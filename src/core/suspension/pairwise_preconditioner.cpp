@@ -85,28 +85,38 @@ PairwisePreconditioner::PairwisePreconditioner(const FcmMobility &mobility, cons
     if (strong[p]) count[all_ends[2 * p]]++, count[all_ends[2 * p + 1]]++;
   }
   // C = J [R_self + sum_p w_p (R_2B(FCM) - R_self)_p], w_p = 1 / (the most strong pairs either sphere
-  // has): R_self >= sum_p w_p R_self,p, so C >= J sum_p w_p R_2B,p(FCM) > 0
-  std::vector<double> blocks(144 * mine, 0.0);
+  // has): R_self >= sum_p w_p R_self,p, so C >= J sum_p w_p R_2B,p(FCM) > 0. This rank's strong pairs
+  // only, ends and S's blocks, are gathered: at N = 20000 (phi 0.3) a tenth of the 61,000 pairs are
+  // strong, and the blocks of all of them (70 MB) cost more than the factor of S
+  size_t my_strong = 0;
+  for (size_t p = 0; p < mine; p++) my_strong += strong[offset + p];
+  std::vector<int> strong_ends;
+  std::vector<double> blocks;
+  strong_ends.reserve(2 * my_strong);
+  blocks.reserve(144 * my_strong);
+  weighted_excess_.reserve(my_strong);
   for (size_t p = 0; p < mine; p++) {
     if (!strong[offset + p]) continue;
     const double w = 1.0 / std::max(count[pairs.first[p]], count[pairs.second[p]]);
     strong_first_.push_back(pairs.first[p]), strong_second_.push_back(pairs.second[p]);
+    strong_ends.push_back(pairs.first[p]), strong_ends.push_back(pairs.second[p]);
     weighted_excess_.push_back(w * pairs.fcm_excess[p]);
     for (int r = 0; r < 12; r++)
       for (int c = 0; c < 12; c++)
-        blocks[144 * p + 12 * r + c] = resistance[144 * p + 12 * r + c] +
-            weighted_excess_.back()(11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6);
+        blocks.push_back(resistance[144 * p + 12 * r + c] +
+                         weighted_excess_.back()(11 * (r / 6) + r % 6, 11 * (c / 6) + c % 6));
   }
+  const std::vector<int> all_strong_ends = gather_pairs(mobility, strong_ends, 2, MPI_INT, offset);
   const std::vector<double> all_blocks = gather_pairs(mobility, blocks, 144, MPI_DOUBLE, offset);
   strong_by_sphere_ = pairs_of_spheres(n_, strong_first_, strong_second_);
 
   // S = R_strong + E C E^T
+  const size_t strong_total = all_strong_ends.size() / 2;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(6 * size_t(n_) + 78 * total);
+  entries.reserve(6 * size_t(n_) + 78 * strong_total);
   for (int q = 0; q < 6 * n_; q++) entries.emplace_back(q, q, self_[q]);
-  for (size_t p = 0; p < total; p++) {
-    if (!strong[p]) continue;
-    const int sphere[2] = {all_ends[2 * p], all_ends[2 * p + 1]};
+  for (size_t p = 0; p < strong_total; p++) {
+    const int sphere[2] = {all_strong_ends[2 * p], all_strong_ends[2 * p + 1]};
     for (int r = 0; r < 12; r++)
       for (int c = 0; c < 12; c++) {
         const int row = 6 * sphere[r / 6] + r % 6, col = 6 * sphere[c / 6] + c % 6;
