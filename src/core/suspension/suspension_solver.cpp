@@ -6,7 +6,9 @@
 #include "traceless_basis.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -185,18 +187,26 @@ void SuspensionSolver::build_blocks(const Suspension &s, const ImposedFlow &flow
   share.flow_shift.clear();
   const double mu = options_.mobility.viscosity;
   const auto &grad = flow.gradient();
-  for (size_t p = begin; p < end; p++) {
+  // the pairs are independent, and every size ratio's functions exist since prepare(), so the threads
+  // only read the model (1.5 us a pair: 0.1 s a step at N = 20000)
+  std::vector<std::array<double, 6>> held_shift(count);
+  const std::ptrdiff_t pairs_here = static_cast<std::ptrdiff_t>(count);
+#pragma omp parallel for schedule(static) num_threads(options_.mobility.threads)
+  for (std::ptrdiff_t k = 0; k < pairs_here; k++) {
+    const size_t p = begin + size_t(k);
     const double a1 = s.radius[pairs.first[p]], a2 = s.radius[pairs.second[p]];
     const double *r = pairs.separation.data() + 3 * p;
-    share.correction[p - begin] = lubrication_->correction(a1, a2, r, mu);
-    if (pairwise) share.fcm_excess[p - begin] = lubrication_->fcm_pair_excess(a1, a2, r, mu);
-    const auto shift = lubrication_->held_flow_shift(a1, a2, r, grad.data());
-    if (std::all_of(shift.begin(), shift.end(), [](double v) {
+    share.correction[k] = lubrication_->correction(a1, a2, r, mu);
+    if (pairwise) share.fcm_excess[k] = lubrication_->fcm_pair_excess(a1, a2, r, mu);
+    held_shift[k] = lubrication_->held_flow_shift(a1, a2, r, grad.data());
+  }
+  for (size_t k = 0; k < count; k++) {
+    if (std::all_of(held_shift[k].begin(), held_shift[k].end(), [](double v) {
           return v == 0.0;
         }))
       continue;
     share.flow_shift.resize(count);
-    share.flow_shift[p - begin] = shift;
+    share.flow_shift[k] = held_shift[k];
   }
 }
 
