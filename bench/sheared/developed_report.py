@@ -28,7 +28,8 @@ def summarise(path, skip=2):
 
 def main():
     logs = sys.argv[1]
-    print("# bench/sheared/developed.sh: steps 3-12 from bench/sheared/developed_phi*.data (strain 5)")
+    title = sys.argv[2] if len(sys.argv) > 2 else "steps 3-12 from bench/sheared/developed_phi*.data (strain 5)"
+    print(f"# bench/sheared/developed.sh: {title}")
     print("# iterations = PCG iterations a step; s/step = CPU seconds a step; FFT pair = forward + inverse")
     print("# FFT of one apply in the same run; apply = one mobility apply; step/FFT = s/step over FFT pair")
     print(f"{'phi':>4} {'tol':>5} {'precondition':>12} {'layout':>6} {'iterations':>10} {'s/step':>8} "

@@ -1,9 +1,12 @@
 #!/usr/bin/python3
 """Summary of a sheared-suspension log (in.sheared_suspension): cost, solver, contacts, flips and stress.
 
-usage: /usr/bin/python3 summary_sheared_suspension.py [log] [--from-strain S]
+usage: /usr/bin/python3 summary_sheared_suspension.py [log ...] [--from-strain S] [--blocks B]
        (default log: log.18Dec26.sheared_suspension.g++.1 next to this script; S: the start of the statistics
-       window, default the one the log's FCM_RESULT line names)
+       window, default the one the log's FCM_RESULT line names; several logs are the parts of one run in
+       order, each continued from a restart file of the one before: a part's rows from the next part's
+       first step on are dropped, as that part ran past the restart file it was continued from; B: also
+       the standard errors of the means from B consecutive blocks of the window)
 
 Prints the seconds per step (LAMMPS's loop time over the steps), the PCG iterations and mobility applies
 per step, the smallest reduced gap eps_min = min (r - 2a)/a over the run (pair fcm/lub's c_cp[3]) with the
@@ -20,10 +23,17 @@ from fcm_analysis import thermo_rows  # noqa: E402  (one thermo parser for the p
 
 
 def main(argv):
-    args = [a for a in argv if not a.startswith("--")]
-    log = args[0] if args else os.path.join(HERE, "log.18Dec26.sheared_suspension.g++.1")
-    text = open(log).read()
-    rows = thermo_rows(text)
+    options = {"--from-strain", "--blocks"}
+    args = [a for k, a in enumerate(argv) if not a.startswith("--") and (k == 0 or argv[k - 1] not in options)]
+    logs = args or [os.path.join(HERE, "log.18Dec26.sheared_suspension.g++.1")]
+    texts = [open(log).read() for log in logs]
+    text = "\n".join(texts)
+    rows = []
+    for part in texts:
+        later = thermo_rows(part)
+        if later:
+            rows = [r for r in rows if r["Step"] < later[0]["Step"]] + later
+    blocks = int(argv[argv.index("--blocks") + 1]) if "--blocks" in argv else 0
     if not rows:
         raise SystemExit(f"{log}: no thermo table")
     start = None
@@ -63,11 +73,21 @@ def main(argv):
             parts.insert(0, (11, "total: stresslets and contact forces"))
         for first, what in parts:
             xx, yy, zz, xy = (f"f_hydro[{first + k}]" for k in range(4))
-            sxy = sum(r[xy] for r in window) / n
-            n1 = sum(r[xx] - r[yy] for r in window) / n
-            n2 = sum(r[yy] - r[zz] for r in window) / n
-            print(f"strain >= {start:g} ({n} rows): mean sigma_xy {sxy:.5g}, N1 = sxx - syy {n1:.5g}, "
-                  f"N2 = syy - szz {n2:.5g} ({what}, units mu gammadot)")
+            series = {"sigma_xy": [r[xy] for r in window], "N1 = sxx - syy": [r[xx] - r[yy] for r in window],
+                      "N2 = syy - szz": [r[yy] - r[zz] for r in window]}
+            means = []
+            for name, values in series.items():
+                mean = sum(values) / n
+                text_mean = f"{name} {mean:.5g}"
+                if blocks > 1:    # block averages: the rows within a block are correlated, the blocks not
+                    size = n // blocks
+                    block_means = [sum(values[b * size:(b + 1) * size]) / size for b in range(blocks)]
+                    centre = sum(block_means) / blocks
+                    spread = sum((m - centre) ** 2 for m in block_means) / (blocks - 1)
+                    text_mean += f" +- {(spread / blocks) ** 0.5:.2g}"
+                means.append(text_mean)
+            print(f"strain >= {start:g} ({n} rows{f', {blocks} blocks' if blocks > 1 else ''}): mean "
+                  f"{', '.join(means)} ({what}, units mu gammadot)")
     m = re.search(r"^FCM_RESULT .*$", text, re.M)
     if m:
         print(m.group(0))
