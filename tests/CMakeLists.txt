@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(test_core
   core/main.cpp
   core/test_brownian_combined.cpp
+  core/test_brownian_equilibrium.cpp
   core/test_brownian_lubrication.cpp
   core/test_contact_laws.cpp
   core/test_contact_relaxation.cpp
