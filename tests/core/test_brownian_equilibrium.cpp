@@ -281,6 +281,12 @@ TEST(BrownianEquilibrium, TwoSpheresInOverlap)
   check_pair_well(1.95, 100.0, 1500, "in overlap");
 }
 
+TEST(BrownianEquilibrium, TwoSpheresDeepInOverlap)
+{
+  // r mostly 1.3-1.9 a: the envelopes' far field changes fast, the pair's functions are held
+  check_pair_well(1.6, 100.0, 500, "deep in overlap");
+}
+
 TEST(BrownianEquilibrium, ManySpheresInOverlap)
 {
   // 27 spheres at phi = 0.2 with in.lubricated_equilibrium's soft repulsion U = A (1 + cos(pi r /
