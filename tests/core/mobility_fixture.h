@@ -19,6 +19,16 @@ struct Suspension {
   int n() const { return static_cast<int>(radius.size()); }
 };
 
+// d (a separation) brought to its minimum image, in fractional coordinates of the upper-triangular cell
+inline void minimum_image(const fcm::PeriodicBox &box, double d[3])
+{
+  const double sz = std::round(d[2] / box.lz);
+  d[0] -= sz * box.xz, d[1] -= sz * box.yz, d[2] -= sz * box.lz;
+  const double sy = std::round(d[1] / box.ly);
+  d[0] -= sy * box.xy, d[1] -= sy * box.ly;
+  d[0] -= std::round(d[0] / box.lx) * box.lx;
+}
+
 // n spheres with radii in [a_lo, a_hi] at random non-overlapping positions (gap >= min_gap * a_mean).
 inline Suspension random_suspension(int n, double a_lo, double a_hi, const fcm::PeriodicBox &box,
                                     unsigned seed, double min_gap = 0.05)
@@ -34,13 +44,8 @@ inline Suspension random_suspension(int n, double a_lo, double a_hi, const fcm::
                    box.lo[1] + box.ly * l[1] + box.yz * l[2], box.lo[2] + box.lz * l[2]};
     bool ok = true;
     for (int q = 0; q < s.n() && ok; q++) {
-      // minimum image in fractional coordinates of the upper-triangular cell
       double d[3] = {p[0] - s.x[3 * q], p[1] - s.x[3 * q + 1], p[2] - s.x[3 * q + 2]};
-      const double sz = std::round(d[2] / box.lz);
-      d[0] -= sz * box.xz, d[1] -= sz * box.yz, d[2] -= sz * box.lz;
-      const double sy = std::round(d[1] / box.ly);
-      d[0] -= sy * box.xy, d[1] -= sy * box.ly;
-      d[0] -= std::round(d[0] / box.lx) * box.lx;
+      minimum_image(box, d);
       const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       ok = r > (1.0 + 0.5 * min_gap) * (a + s.radius[q]);
     }

@@ -60,13 +60,11 @@ struct PairSum {
   RadialFunction slope, curvature;
 };
 
-// The minimum-image separation x_j - x_i in the cube of s.
+// The minimum-image separation x_j - x_i in the box of s.
 void separation(const Suspension &s, int i, int j, double d[3])
 {
-  for (int c = 0; c < 3; c++) {
-    d[c] = s.x[3 * j + c] - s.x[3 * i + c];
-    d[c] -= s.box.lx * std::round(d[c] / s.box.lx);
-  }
+  for (int c = 0; c < 3; c++) d[c] = s.x[3 * j + c] - s.x[3 * i + c];
+  minimum_image(s.box, d);
 }
 
 // One sample of g, and of g without the drift, at the configuration s with the forces of the pair
@@ -141,12 +139,11 @@ struct Mean {
 // E_rho[g] = E[w g] / E[w] and the test is of E[w g] = 0.
 struct GeneratorMeans {
   Mean weighted_g, weighted_without_drift, weight;
-  int configurations = 0;
 };
 
 // The generator's mean within 4 standard errors of zero, and without the drift at least 4 of its own
 // away from it: the samples resolve the drift.
-void check_generator(const GeneratorMeans &m, const char *label)
+void check_generator(const GeneratorMeans &m, int configurations, const char *label)
 {
   const double w = m.weight.mean(), se = m.weighted_g.error(),
                se_without = m.weighted_without_drift.error();
@@ -154,7 +151,7 @@ void check_generator(const GeneratorMeans &m, const char *label)
   EXPECT_GT(std::abs(m.weighted_without_drift.mean()), 4.0 * se_without);
   std::printf("[ thermal ] equilibrium, %s, %d configurations: E[L f] = %.4f +- %.4f (%.1f "
               "standard errors); without the drift %.4f +- %.4f (%.1f)\n",
-              label, m.configurations, m.weighted_g.mean() / w, se / w, m.weighted_g.mean() / se,
+              label, configurations, m.weighted_g.mean() / w, se / w, m.weighted_g.mean() / se,
               m.weighted_without_drift.mean() / w, se_without / w,
               m.weighted_without_drift.mean() / se_without);
 }
@@ -204,11 +201,10 @@ void check_pair_well(double r0, double k, int pairs, const char *label)
     }
     m.weighted_g.add(both.g), m.weighted_without_drift.add(both.without_drift), m.weight.add(w);
   }
-  m.configurations = 2 * pairs;
   char text[160];
   std::snprintf(text, sizeof text, "%s (two spheres, r0 %.2f a, k %.0f kT/a^2, f = r)", label, r0,
                 k);
-  check_generator(m, text);
+  check_generator(m, 2 * pairs, text);
 }
 
 // side^3 unit spheres in a cube at volume fraction phi, at exp(-U / kT) (kT = 1) of the pair potential
@@ -307,7 +303,7 @@ TEST(BrownianEquilibrium, ManySpheresInOverlap)
   for (size_t k = 0; k < configurations.size(); k++) {
     const GeneratorSample one = generator_sample(*solver, configurations[k], du, f, {13u, k});
     m.weighted_g.add(one.g), m.weighted_without_drift.add(one.without_drift), m.weight.add(1.0);
-    m.configurations++;
   }
-  check_generator(m, "27 spheres, phi 0.2, f = sum (2 a - r)^3 over the overlapping pairs");
+  check_generator(m, int(configurations.size()),
+                  "27 spheres, phi 0.2, f = sum (2 a - r)^3 over the overlapping pairs");
 }
