@@ -56,7 +56,7 @@ inline Suspension random_suspension(int n, double a_lo, double a_hi, const fcm::
   return s;
 }
 
-// The pairs closer than cutoff (centre to centre), minimum image in a cell tilted in xy only.
+// The pairs closer than cutoff (centre to centre), by the minimum image of the triclinic cell.
 inline fcm::NearPairs pairs_within(const Suspension &s, const fcm::PeriodicBox &box, double cutoff)
 {
   fcm::NearPairs pairs;
@@ -64,10 +64,7 @@ inline fcm::NearPairs pairs_within(const Suspension &s, const fcm::PeriodicBox &
     for (int j = i + 1; j < s.n(); j++) {
       double r[3] = {s.x[3 * j] - s.x[3 * i], s.x[3 * j + 1] - s.x[3 * i + 1],
                      s.x[3 * j + 2] - s.x[3 * i + 2]};
-      const double sy = std::round(r[1] / box.ly);
-      r[0] -= sy * box.xy, r[1] -= sy * box.ly;
-      r[0] -= std::round(r[0] / box.lx) * box.lx;
-      r[2] -= std::round(r[2] / box.lz) * box.lz;
+      minimum_image(box, r);
       if (std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]) >= cutoff) continue;
       pairs.first.push_back(i), pairs.second.push_back(j);
       pairs.separation.insert(pairs.separation.end(), r, r + 3);
