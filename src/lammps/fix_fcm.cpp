@@ -412,6 +412,8 @@ void FixFCM::init()
                    "at the cutoff, the thermal drift misses that jump and the equilibrium pair "
                    "distribution is biased by a few percent near the cutoff; taper the corrections "
                    "with pair_style fcm/lub ... lubtaper (e.g. 2.5 with cutoff 2.8)");
+  if (near_field && temperature > 0.0 && lubrication_gap_floor > 0.0 && !near_field->contact_law())
+    check_floor_noise_step();
 }
 
 void FixFCM::setup(int /*vflag*/)
@@ -721,12 +723,9 @@ void FixFCM::check_skin()
   const int interval = std::max(neighbor->every, neighbor->delay);
   const int steps = neighbor->dist_check ? 2 * interval : interval;
   // Brownian motion: the isolated smallest sphere's diffusivity, kT / (6 pi mu a_min)
-  double a_min = HUGE_VAL, diffusivity = 0.0;
+  double diffusivity = 0.0;
   if (temperature > 0.0) {
-    double mine_a = HUGE_VAL;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (atom->mask[i] & groupbit) mine_a = std::min(mine_a, atom->radius[i]);
-    MPI_Allreduce(&mine_a, &a_min, 1, MPI_DOUBLE, MPI_MIN, world);
+    const double a_min = smallest_radius();
     if (a_min < HUGE_VAL)
       diffusivity =
           fcm::isolated_diffusivity(force->boltz * temperature, options->mobility.viscosity, a_min);
@@ -766,6 +765,44 @@ void FixFCM::check_skin()
           ? fmt::format("a rebuild within {} step(s) is a dangerous build", interval)
           : fmt::format("the lists are rebuilt every {} step(s)", interval),
       std::ceil(needed / unit) * unit, steps);
+}
+
+/* ----------------------------------------------------------------------
+   at run set-up, Brownian motion with lubrication and no contact force of pair fcm/lub (pairs may then
+   sit at the floor or overlap, as with a soft repulsion): the noise's step along a gap held at the
+   lubrication floor, relative to that gap (fcm::floor_noise_step), for the smallest sphere. Above
+   fcm::floor_noise_step_limit, Euler-Maruyama biases the pair distribution near contact; warned of
+   at each run, as the sharp cutoff is.
+------------------------------------------------------------------------- */
+
+void FixFCM::check_floor_noise_step()
+{
+  const double a_min = smallest_radius();
+  if (a_min == HUGE_VAL || comm->me != 0) return;
+  const double kt = force->boltz * temperature, mu = options->mobility.viscosity;
+  const double s = fcm::floor_noise_step(kt, mu, a_min, update->dt, lubrication_gap_floor);
+  if (s <= fcm::floor_noise_step_limit) return;
+  error->warning(
+      FLERR,
+      "Fix fcm: Brownian motion with lubrication: the noise moves a gap held at the "
+      "lubrication floor (eps = lubgap {:.3g}, smallest sphere a = {:.3g}) by s = {:.3g} "
+      "of itself in a step, s^2 = 8 kT dt / (6 pi mu a^3 lubgap); Euler-Maruyama then "
+      "raises the pair distribution inside contact by about 0.24 s^2 of itself "
+      "(doc/fix_fcm.rst). For s <= {} use timestep {:.3g} or less, or a larger lubgap",
+      lubrication_gap_floor, a_min, s, fcm::floor_noise_step_limit,
+      fcm::floor_noise_time_step(fcm::floor_noise_step_limit, kt, mu, a_min,
+                                 lubrication_gap_floor));
+}
+
+/* the smallest radius in the fix's group, over all ranks (HUGE_VAL for an empty group) */
+
+double FixFCM::smallest_radius() const
+{
+  double mine = HUGE_VAL, smallest = HUGE_VAL;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) mine = std::min(mine, atom->radius[i]);
+  MPI_Allreduce(&mine, &smallest, 1, MPI_DOUBLE, MPI_MIN, world);
+  return smallest;
 }
 
 void FixFCM::post_run()

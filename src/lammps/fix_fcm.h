@@ -145,6 +145,8 @@ class FixFCM : public Fix {
   fcm::ImposedFlow imposed_flow() const;
   void total_stress();
   void check_skin();
+  void check_floor_noise_step();
+  double smallest_radius() const;
   void guard_time_step(const fcm::NearPairs &, const fcm::ImposedFlow &, const double *velocity);
   static constexpr double GUARD_SAFETY = 0.5;
   void log_setup() const;

@@ -10,9 +10,12 @@
 3. temp 0 is the deterministic run, bit for bit; bad keywords are refused clearly.
    The Brownian stress: brownian_stress yes moves the spheres as no does and changes the stresses alone;
    an isolated sphere's particle stress is the osmotic -n kT I.
-4. Beside fix gravity a sphere settles at m g times the periodic mobility on average."""
+4. Beside fix gravity a sphere settles at m g times the periodic mobility on average.
+5. A step too long for a gap held at the lubrication floor is warned of, with the s of the solver's own
+   squeeze mobility."""
 
 import math
+import re
 import unittest
 
 from lmptest import read_dump, run_lmp
@@ -286,6 +289,64 @@ run 10
             for key in ("x", "y", "z", "vx", "vy", "vz", "omegax"):
                 self.assertEqual(p[key], q[key])
 
+
+
+# two spheres held below the lubrication floor (r = 1.9 a, eps_f = 0.02), pushed together by unit
+# forces: their closing speed is the squeeze mobility lambda(eps_f) of the solver itself
+FLOOR_PAIR = f"""units lj
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box block 0 8 0 8 0 8
+create_box 1 box
+create_atoms 1 single 3.05 4.0 4.0
+create_atoms 1 single 4.95 4.0 4.0
+set group all diameter {2 * A}
+group one id 1
+group two id 2
+pair_style fcm/lub 2.8 {{contact}} lubgap 0.02 lubtaper 2.5
+pair_coeff * *
+fix push1 one addforce 1.0 0.0 0.0
+fix push2 two addforce -1.0 0.0 0.0
+fix hydro all fcm mu {MU} grid 24 24 24 {{thermal}} integrator euler fft estimate
+timestep {{dt}}
+variable closing equal vx[1]-vx[2]
+thermo_style custom step v_closing
+thermo_modify format float %.17g
+run 0
+"""
+
+
+class FloorNoiseStep(unittest.TestCase):
+    """The warning of a Brownian step too long for a gap held at the lubrication floor (fix fcm with
+    pair_style fcm/lub contact none): s = sqrt(2 kT dt lambda(eps_f)) / (eps_f a), the bound that
+    examples/brownian_equilibrium measured, against the closing speed of the solver's own pair."""
+
+    def run_pair(self, thermal, dt, contact="contact none"):
+        return run_lmp(FLOOR_PAIR.replace("{thermal}", thermal).replace("{dt}", str(dt))
+                       .replace("{contact}", contact))
+
+    def test_warns_with_the_squeeze_mobility_of_the_solve(self):
+        squeeze = self.run_pair("", 0.01).thermo()[-1]["v_closing"]    # lambda(eps_f) x unit force
+        run = self.run_pair(f"temp {KT} seed 3", 0.01)
+        warned = re.search(r"by s = (\S+) of itself.*use timestep (\S+) or less", run.log, re.S)
+        self.assertIsNotNone(warned, "no floor warning at dt 0.01")
+        s, dt_max = float(warned.group(1)), float(warned.group(2))
+        measured = math.sqrt(2 * KT * 0.01 * squeeze) / 0.02
+        print(f"[ brownian ] floor step: warned s = {s:.3f}, from the solve's squeeze mobility "
+              f"{squeeze:.5f} (4 eps / (6 pi mu a) = {4 * 0.02 / (6 * math.pi):.5f}): {measured:.3f}; "
+              f"dt for s = 0.25: {dt_max:.3g}")
+        # the leading squeeze term 1 / (2 eps) of the warning leaves out the log and O(1) terms, which
+        # lower the mobility (here by 14 %): the warned s is a little above the solver's, never below
+        self.assertGreaterEqual(s / measured, 1.0)
+        self.assertLess(s / measured, 1.15)
+        self.assertAlmostEqual(dt_max, 0.01 * (0.25 / s) ** 2, delta=0.02 * dt_max)
+        quiet = self.run_pair(f"temp {KT} seed 3", 0.9 * dt_max)
+        self.assertNotIn("lubrication floor", quiet.log)
+
+    def test_a_contact_force_of_its_own_is_not_warned_of(self):
+        run = self.run_pair(f"temp {KT} seed 3", 0.01, "contact exp 1.0 20")
+        self.assertNotIn("lubrication floor", run.log)
 
 
 class Refused(unittest.TestCase):

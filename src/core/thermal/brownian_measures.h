@@ -27,6 +27,25 @@ inline double brownian_diffusion_ratio(int n, const double *vb, const double *ra
   return n > 0 ? square * dt / dilute : 0.0;
 }
 
+// The noise's step along a lubricated pair's gap held at the lubrication floor eps_f, relative to that
+// gap: s = sqrt(2 kT dt lambda(eps_f)) / (eps_f a), lambda(eps) = 4 eps / (6 pi mu a) the squeeze
+// mobility (contact_relaxation.h), so s^2 = 8 kT dt / (6 pi mu a^3 eps_f). Where N stops changing at
+// the floor, Euler-Maruyama's equilibrium near contact is biased by about 0.24 s^2 of the weight of
+// the pairs inside contact (examples/brownian_equilibrium, s = 0.21-0.92).
+inline double floor_noise_step(double kt, double mu, double a, double dt, double gap_floor)
+{
+  return std::sqrt(8.0 * kt * dt / (6.0 * M_PI * mu * a * a * a * gap_floor));
+}
+
+// s at or below it keeps that bias near 1.5 %, below what 800 time units of those runs resolve
+constexpr double floor_noise_step_limit = 0.25;
+
+// the time step at which floor_noise_step is s
+inline double floor_noise_time_step(double s, double kt, double mu, double a, double gap_floor)
+{
+  return s * s * 6.0 * M_PI * mu * a * a * a * gap_floor / (8.0 * kt);
+}
+
 }    // namespace fcm
 
 #endif
