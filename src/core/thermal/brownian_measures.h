@@ -40,10 +40,11 @@ inline double floor_noise_step(double kt, double mu, double a, double dt, double
 // s at or below it keeps that bias near 1.5 %, below what 800 time units of those runs resolve
 constexpr double floor_noise_step_limit = 0.25;
 
-// the time step at which floor_noise_step is s
+// the time step at which floor_noise_step is s (s grows as sqrt(dt))
 inline double floor_noise_time_step(double s, double kt, double mu, double a, double gap_floor)
 {
-  return s * s * 6.0 * M_PI * mu * a * a * a * gap_floor / (8.0 * kt);
+  const double per_unit_time = floor_noise_step(kt, mu, a, 1.0, gap_floor);
+  return (s / per_unit_time) * (s / per_unit_time);
 }
 
 }    // namespace fcm
