@@ -9,9 +9,9 @@ double gap_relaxation_rate(const ContactLaw &law, double eps, double a_mean,
                            const GapRelaxation &fluid)
 {
   const ContactResult c = law.evaluate(eps, a_mean);
-  const double scale = 3.0 * M_PI * fluid.viscosity * a_mean * a_mean;
-  if (!fluid.lubricated) return c.stiffness / scale;
-  return 2.0 * std::max(eps, fluid.gap_floor) * c.stiffness / scale;
+  if (!fluid.lubricated) return c.stiffness / (3.0 * M_PI * fluid.viscosity * a_mean * a_mean);
+  return squeeze_mobility(std::max(eps, fluid.gap_floor), a_mean, fluid.viscosity) * c.stiffness /
+      a_mean;
 }
 
 }    // namespace fcm

@@ -22,6 +22,8 @@
 
 #include "contact_law.h"
 
+#include <cmath>
+
 namespace fcm {
 
 struct GapRelaxation {
@@ -29,6 +31,12 @@ struct GapRelaxation {
   bool lubricated = true;    // the pair carries lubrication corrections
   double gap_floor = 0.0;    // the reduced gap below which lubrication is held
 };
+
+// The squeeze mobility lambda(eps) = 4 eps / (6 pi mu a_mean) of a lubricated pair near contact.
+inline double squeeze_mobility(double eps, double a_mean, double mu)
+{
+  return 4.0 * eps / (6.0 * M_PI * mu * a_mean);
+}
 
 // The decay rate r (1 / time) of the gap mode of a pair at reduced gap eps and mean radius a_mean.
 double gap_relaxation_rate(const ContactLaw &law, double eps, double a_mean,

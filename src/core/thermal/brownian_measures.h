@@ -4,6 +4,8 @@
 #ifndef FCM_BROWNIAN_MEASURES_H
 #define FCM_BROWNIAN_MEASURES_H
 
+#include "contact_relaxation.h"
+
 #include <cmath>
 
 namespace fcm {
@@ -34,7 +36,7 @@ inline double brownian_diffusion_ratio(int n, const double *vb, const double *ra
 // the pairs inside contact (examples/brownian_equilibrium, s = 0.21-0.92).
 inline double floor_noise_step(double kt, double mu, double a, double dt, double gap_floor)
 {
-  return std::sqrt(8.0 * kt * dt / (6.0 * M_PI * mu * a * a * a * gap_floor));
+  return std::sqrt(2.0 * kt * dt * squeeze_mobility(gap_floor, a, mu)) / (gap_floor * a);
 }
 
 // s at or below it keeps that bias near 1.5 %, below what 800 time units of those runs resolve
